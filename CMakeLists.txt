@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.18)
+project(terramob VERSION 0.1.0 DESCRIPTION "Steady-state terramechanics mobility predictor" LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are refused: use cmake -S . -B build")
+endif()
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(TERRAMOB_WERROR "Treat warnings as errors (CI)" OFF)
+option(TERRAMOB_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+option(TERRAMOB_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(TERRAMOB_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
+find_package(Threads REQUIRED)
+find_path(FCCP_INCLUDE_DIR libfccp/csv.h REQUIRED)
+
+# Warnings and sanitizers live on an interface target shared by every target.
+add_library(terramob_flags INTERFACE)
+target_compile_options(terramob_flags INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  $<$<BOOL:${TERRAMOB_WERROR}>:-Werror>)
+if(TERRAMOB_SANITIZE)
+  target_compile_options(terramob_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(terramob_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+file(GLOB TERRAMOB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(terramob ${TERRAMOB_SOURCES})
+add_library(terramob::terramob ALIAS terramob)
+target_compile_features(terramob PUBLIC cxx_std_17)
+target_include_directories(terramob
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${FCCP_INCLUDE_DIR})
+target_link_libraries(terramob
+  PUBLIC Threads::Threads
+  PRIVATE $<BUILD_INTERFACE:terramob_flags> Eigen3::Eigen NLopt::nlopt Boost::program_options)
+# fast-cpp-csv-parser's reader thread is not needed; it also keeps the reader deterministic.
+target_compile_definitions(terramob PRIVATE CSV_IO_NO_THREAD)
+set_target_properties(terramob PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Install-relative data directory, compiled into the library as the default search path.
+target_compile_definitions(terramob PRIVATE
+  TERRAMOB_SOURCE_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  TERRAMOB_INSTALL_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramob")
+
+file(GLOB TERRAMOB_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(terramob_cli ${TERRAMOB_CLI_SOURCES})
+set_target_properties(terramob_cli PROPERTIES OUTPUT_NAME terramob)
+target_link_libraries(terramob_cli PRIVATE terramob terramob_flags Boost::program_options)
+target_include_directories(terramob_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
+if(TERRAMOB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TERRAMOB_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)
+endif()
+
+include(cmake/install.cmake)

@@ -1,0 +1,40 @@
+#pragma once
+/// Output that appears whole or not at all (SPEC section 8): a file is
+/// written to a temporary sibling and renamed over the target on Commit();
+/// if Commit() is never called (an error, an exception) the temporary is
+/// removed and the target is untouched. The path "-" or "" writes to stdout.
+
+#include <fstream>
+#include <ostream>
+#include <string>
+
+namespace terramob {
+
+/// Raised when an output file cannot be written (CLI exit code 3).
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+class AtomicOutput {
+ public:
+  explicit AtomicOutput(const std::string& path);
+  ~AtomicOutput();
+  AtomicOutput(const AtomicOutput&) = delete;
+  AtomicOutput& operator=(const AtomicOutput&) = delete;
+
+  std::ostream& stream();
+  /// Flushes, checks the stream, renames the temporary onto the target.
+  void Commit();
+  bool IsStdout() const { return to_stdout_; }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::string temp_path_;
+  std::ofstream file_;
+  bool to_stdout_ = false;
+  bool committed_ = false;
+};
+
+}  // namespace terramob

@@ -1,21 +1,32 @@
-# Installs the library, headers, CLI and data, and exports terramob::terramob
-# for find_package(terramob).
+# Installs the library, headers, CLI and bundled data, and exports
+# terramob::terramob for find_package(terramob) (see terramobConfig.cmake.in;
+# tests/install_consumer is the consumer CI builds against an install).
+#
+# terramob_flags (warnings, -Werror, sanitizers) is linked as
+# $<BUILD_INTERFACE:terramob_flags>, so it is absent from the exported
+# interface and is deliberately not installed: consumers never inherit the
+# project's warning or sanitizer flags.
 include(CMakePackageConfigHelpers)
 
-install(TARGETS terramob terramob_flags EXPORT terramobTargets
+set(TERRAMOB_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/terramob)
+
+install(TARGETS terramob EXPORT terramobTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# With BUILD_SHARED_LIBS=ON the installed CLI finds libterramob beside it.
+set_target_properties(terramob_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS terramob_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/terramob DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY terrain_db vehicles DESTINATION ${CMAKE_INSTALL_DATADIR}/terramob)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/terramob DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/terrain_db ${PROJECT_SOURCE_DIR}/vehicles
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/terramob)
 
-install(EXPORT terramobTargets NAMESPACE terramob:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terramob)
+install(EXPORT terramobTargets NAMESPACE terramob:: DESTINATION ${TERRAMOB_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/terramobConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/terramobConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terramob)
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/terramobConfigVersion.cmake
+  ${PROJECT_BINARY_DIR}/terramobConfig.cmake
+  INSTALL_DESTINATION ${TERRAMOB_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/terramobConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/terramobConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/terramobConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terramob)
+install(FILES ${PROJECT_BINARY_DIR}/terramobConfig.cmake
+  ${PROJECT_BINARY_DIR}/terramobConfigVersion.cmake
+  DESTINATION ${TERRAMOB_INSTALL_CMAKEDIR})

@@ -1,0 +1,32 @@
+#pragma once
+/// Options of the single-wheel model (SPEC section 3), with defaults.
+
+namespace terramob {
+
+/// How the tire's mode is chosen (SPEC W1).
+enum class TireModeSelection {
+  kAuto,       ///< rigid if the rigid solution's largest pressure <= pg, else elastic (W1)
+  kRigidOnly,  ///< always an undeformed circle (a rigid wheel)
+};
+
+struct WheelOptions {
+  TireModeSelection mode_selection = TireModeSelection::kAuto;
+  /// Gauss-Legendre points per contour segment (front arc above and below
+  /// the previous rut bottom, flat, rear arc). 12 keeps the W4 compaction
+  /// identity to < 1e-5 relative for n >= 0.5 (tests/wheel_contact_test.cpp).
+  int quadrature_points = 12;
+  /// Vertical balance tolerance, relative to the wheel load: |Fz - Wz| <= tol Wz.
+  double vertical_tolerance = 1e-7;
+  /// Evaluations of the contact integrals allowed per root solve.
+  int max_evaluations = 100;
+  /// Bulldozing resistance W6 (needs the terrain's gamma); off by default as in NWVPM runs.
+  bool bulldozing = false;
+  /// Slip sinkage T5 (n_eff = n + n1|i|) when the terrain gives n1 > 0.
+  bool slip_sinkage = true;
+};
+
+/// Checks the bounds (quadrature_points in [2, 64], tolerance in (0, 1e-2],
+/// max_evaluations >= 10); throws InputError naming the option.
+void Validate(const WheelOptions& options);
+
+}  // namespace terramob

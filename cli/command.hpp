@@ -31,6 +31,10 @@ const std::vector<Command>& Commands();
 
 }  // namespace terramob::cli
 
-#define TERRAMOB_REGISTER_COMMAND(name, summary, function) \
-  static const bool terramob_registered_##function =       \
+#define TERRAMOB_CONCAT_INNER(a, b) a##b
+#define TERRAMOB_CONCAT(a, b) TERRAMOB_CONCAT_INNER(a, b)
+/// Registers `function` (any expression naming a CommandFunction) at static
+/// initialisation.
+#define TERRAMOB_REGISTER_COMMAND(name, summary, function)                      \
+  static const bool TERRAMOB_CONCAT(terramob_registered_command_, __COUNTER__) = \
       ::terramob::cli::RegisterCommand({name, summary, function})

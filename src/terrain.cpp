@@ -9,6 +9,7 @@ namespace terramob {
 namespace {
 
 constexpr double kDegPerRad = 180.0 / M_PI;
+constexpr double kRadPerDeg = M_PI / 180.0;    // as in terrain_columns.cpp
 constexpr double kMaxFrictionAngleDeg = 60.0;  // SPEC section 2: phi in [0, 60) deg
 
 std::string Format(double value) {
@@ -20,8 +21,8 @@ std::string Format(double value) {
 
 [[noreturn]] void Fail(const TerrainParams& t, const std::string& column, double file_value,
                        const std::string& expected) {
-  throw InputError("terrain '" + t.id + "': " +
-                   DescribeInputError("", 0, column, Format(file_value), expected));
+  throw InputError("terrain '" + t.id +
+                   "': " + DescribeInputError("", 0, column, Format(file_value), expected));
 }
 
 void CheckFiniteNonNegative(const TerrainParams& t, const std::optional<double>& v,
@@ -34,11 +35,14 @@ void CheckPositive(const TerrainParams& t, const std::optional<double>& v, const
   if (v && !(std::isfinite(*v) && *v > 0.0)) Fail(t, column, *v * to_file, "a finite value > 0");
 }
 
+// The bound is compared in radians with the reader's deg -> rad factor, so
+// that phi_deg = 60 (stored as 60 * pi/180) is rejected: converting it back to
+// degrees gives 59.999999999999993, which a degree comparison would accept.
 void CheckAngle(const TerrainParams& t, const std::optional<double>& v, const char* column) {
   if (!v) return;
-  const double deg = *v * kDegPerRad;
-  if (!(std::isfinite(deg) && deg >= 0.0 && deg < kMaxFrictionAngleDeg)) {
-    Fail(t, column, deg, "an angle in [0, 60) deg");
+  const double max_rad = kMaxFrictionAngleDeg * kRadPerDeg;
+  if (!(std::isfinite(*v) && *v >= 0.0 && *v < max_rad)) {
+    Fail(t, column, *v * kDegPerRad, "an angle in [0, 60) deg");
   }
 }
 
@@ -63,7 +67,8 @@ void CheckPressureSinkage(const TerrainParams& t) {
   const double to_file = 1e-3;  // N -> kN
   CheckFiniteNonNegative(t, t.keq, "keq_kN_per_m^(n+2)", to_file);
   if (t.keq && *t.keq <= 0.0) Fail(t, "keq_kN_per_m^(n+2)", *t.keq * to_file, "a value > 0");
-  if (t.kc && !std::isfinite(*t.kc)) Fail(t, "kc_kN_per_m^(n+1)", *t.kc * to_file, "a finite value");
+  if (t.kc && !std::isfinite(*t.kc))
+    Fail(t, "kc_kN_per_m^(n+1)", *t.kc * to_file, "a finite value");
   if (t.kphi && !std::isfinite(*t.kphi)) {
     Fail(t, "kphi_kN_per_m^(n+2)", *t.kphi * to_file, "a finite value");
   }
@@ -79,10 +84,13 @@ void CheckPressureSinkage(const TerrainParams& t) {
                        "pressure-sinkage form (SPEC T1')");
     }
     if (!pair_usable && !t.keq) {
-      throw InputError("terrain '" + t.id + "': (kc, kphi) = (" + Format(*t.kc * to_file) +
-                       ", " + Format(*t.kphi * to_file) +
-                       ") kN has a non-positive modulus: expected keq_kN_per_m^(n+2) "
-                       "(Wong's rule, SPEC T1')");
+      // Name the offending modulus, with the value in file units.
+      const bool kc_bad = *t.kc < 0.0;
+      Fail(t, kc_bad ? "kc_kN_per_m^(n+1)" : "kphi_kN_per_m^(n+2)",
+           (kc_bad ? *t.kc : *t.kphi) * to_file,
+           std::string(kc_bad ? "kc >= 0" : "kphi > 0") +
+               " for the Bekker form, or keq_kN_per_m^(n+2) for a fit with a non-positive "
+               "modulus (Wong's rule, SPEC T1')");
     }
   }
 }
@@ -106,9 +114,12 @@ void CheckShear(const TerrainParams& t) {
 
 const char* ToString(PressureSinkageForm form) {
   switch (form) {
-    case PressureSinkageForm::kBekker: return "bekker";
-    case PressureSinkageForm::kEquivalent: return "keq";
-    case PressureSinkageForm::kHardSurface: return "hard-surface";
+    case PressureSinkageForm::kBekker:
+      return "bekker";
+    case PressureSinkageForm::kEquivalent:
+      return "keq";
+    case PressureSinkageForm::kHardSurface:
+      return "hard-surface";
   }
   return "?";
 }
@@ -121,16 +132,21 @@ PressureSinkageForm TerrainParams::Form() const {
 
 double TerrainParams::Modulus(double b_m) const {
   switch (Form()) {
-    case PressureSinkageForm::kBekker: return *kc / b_m + *kphi;
-    case PressureSinkageForm::kEquivalent: return keq ? *keq : *kphi;  // kc = 0: keq = kphi
-    case PressureSinkageForm::kHardSurface: break;
+    case PressureSinkageForm::kBekker:
+      return *kc / b_m + *kphi;
+    case PressureSinkageForm::kEquivalent:
+      return keq ? *keq : *kphi;  // kc = 0: keq = kphi
+    case PressureSinkageForm::kHardSurface:
+      break;
   }
   return 0.0;
 }
 
 ShearLaw TerrainParams::SoilShear() const {
-  const char* missing = !cohesion_Pa ? "c_kPa" : !friction_angle_rad ? "phi_deg"
-                        : !shear_modulus_K_m ? "K_cm" : nullptr;
+  const char* missing = !cohesion_Pa          ? "c_kPa"
+                        : !friction_angle_rad ? "phi_deg"
+                        : !shear_modulus_K_m  ? "K_cm"
+                                              : nullptr;
   if (missing) {
     throw InputError("terrain '" + id + "': the soil shear law (SPEC T3) needs '" + missing +
                      "', which this terrain does not give: add it to the terrain row "

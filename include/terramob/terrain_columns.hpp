@@ -31,10 +31,38 @@ void SetTerrainField(TerrainParams* terrain, const std::string& column, const st
                      const std::string& file, long line);
 
 /// Value of a numeric column in file units, or nullopt when unset.
+/// `n` = 0 (a hard surface has no n) counts as unset; `n1` and `i0` always
+/// have a value (their defaults 0 and 0.05 when not given).
 std::optional<double> GetTerrainField(const TerrainParams& terrain, const std::string& column);
 
 /// Sets a numeric column from a value in file units (used by DOE / UQ to
 /// vary a parameter). Throws InputError for an unknown column.
 void SetTerrainFieldValue(TerrainParams* terrain, const std::string& column, double file_value);
+
+/// Unit and meaning of a numeric terrain column (listings, `terrains --show`).
+struct TerrainColumnInfo {
+  std::string name;       ///< file column name, e.g. "phi_deg"
+  std::string file_unit;  ///< unit in files, e.g. "deg"; "-" when unitless
+  std::string si_unit;    ///< unit inside the library, e.g. "rad"; "-" when unitless
+  double to_si = 1.0;     ///< [SI unit / file unit] SI value = file value * to_si
+  std::string meaning;    ///< one line, with its SPEC label
+};
+
+/// Column info of a numeric column; nullptr for a text or unknown column.
+const TerrainColumnInfo* FindTerrainColumnInfo(const std::string& column);
+
+/// Value of a numeric column in SI units (see TerrainColumnInfo::si_unit), or
+/// nullopt when unset. Throws InputError for an unknown column.
+std::optional<double> GetTerrainFieldSi(const TerrainParams& terrain, const std::string& column);
+
+/// What an unset numeric column implies for `terrain` (a validated terrain),
+/// e.g. for k0_kN_per_m^3: "no repetitive-loading data: unloading treated as
+/// perfectly plastic (SPEC T2)". Empty when the column is set. Throws
+/// InputError for an unknown column.
+std::string MissingTerrainFieldMeaning(const TerrainParams& terrain, const std::string& column);
+
+/// Text of a text column (id, description, source, date, note). Throws
+/// InputError for an unknown column.
+const std::string& GetTerrainText(const TerrainParams& terrain, const std::string& column);
 
 }  // namespace terramob

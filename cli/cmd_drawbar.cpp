@@ -1,0 +1,80 @@
+// terramob drawbar: the drawbar-pull / slip table of a vehicle on a terrain (SPEC P1).
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <iostream>
+
+#include "command.hpp"
+#include "model_options.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/drawbar_table.hpp"
+#include "terramob/drawbar_writer.hpp"
+#include "terramob/error.hpp"
+#include "terramob/slip_list.hpp"
+#include "terramob/vehicle_reader.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+namespace {
+
+int RunDrawbar(int argc, char** argv) {
+  std::string vehicle_path, terrain_id, format = "csv", out_path;
+  double slip_from = 0.01, slip_to = 1.0, slip_step = 0.01, slope_pct = 0.0;
+  ModelOptionValues model;
+  po::options_description options("terramob drawbar options");
+  options.add_options()("help,h", "print this help")(
+      "vehicle", po::value(&vehicle_path)->required()->value_name("FILE"), "vehicle file (.ini)")(
+      "terrain", po::value(&terrain_id)->required()->value_name("ID"),
+      "terrain id in the database")("slip-from", po::value(&slip_from)->default_value(slip_from),
+                                    "first slip (may be 0 or slightly negative)")(
+      "slip-to", po::value(&slip_to)->default_value(slip_to),
+      "last slip (included when on the grid)")(
+      "slip-step", po::value(&slip_step)->default_value(slip_step), "slip step > 0")(
+      "slope-pct", po::value(&slope_pct)->default_value(slope_pct), "slope [%], uphill positive")(
+      "format", po::value(&format)->default_value(format), "csv (SPEC P1 columns) or table")(
+      "out", po::value(&out_path)->value_name("FILE"),
+      "write here (default: stdout); written whole or not at all");
+  AddModelOptions(&options, &model, true);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "usage: terramob drawbar --vehicle FILE --terrain ID [--slip-from 0.01 "
+                        "--slip-to 1 --slip-step 0.01] [--slope-pct 0] [--no-multipass] "
+                        "[--format csv|table] [--out FILE]\n\n"
+                        "Vehicle equilibrium (SPEC V1-V3) at each slip: multi-pass ruts, load "
+                        "transfer from the drawbar pull, all driven wheels at one slip.",
+                        &vm)) {
+    return kExitOk;
+  }
+  if (format != "csv" && format != "table") {
+    ThrowInputError("", 0, "--format", format, "csv or table");
+  }
+  if (!(std::fabs(slope_pct) < 1000.0)) {
+    ThrowInputError("", 0, "--slope-pct", std::to_string(slope_pct), "a slope in (-1000, 1000) %");
+  }
+  const std::vector<double> slips =
+      MakeSlipRange(slip_from, slip_to, slip_step, "--slip-from/--slip-to/--slip-step");
+  const VehicleParams vehicle = ReadVehicleFile(vehicle_path);
+  const TerrainDatabase db = LoadTerrainDatabase(model);
+  const VehicleModel vehicle_model(vehicle, db.Find(terrain_id), MakeVehicleOptions(model));
+  const std::vector<VehicleState> rows =
+      ComputeDrawbarTable(vehicle_model, slips, std::atan(slope_pct / 100.0));
+  PrintNotes(vehicle_model.notes());
+  AtomicOutput out(out_path);
+  if (format == "table") {
+    out.stream() << "# " << vehicle.name << " on " << terrain_id << ", slope " << slope_pct
+                 << " %, multi-pass " << (model.no_multipass ? "off" : "on") << "\n";
+    WriteDrawbarTable(out.stream(), rows);
+  } else {
+    WriteDrawbarCsv(out.stream(), rows);
+  }
+  out.Commit();
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace terramob::cli
+
+TERRAMOB_REGISTER_COMMAND("drawbar",
+                          "drawbar-pull / slip table of a vehicle on a terrain (SPEC P1)",
+                          terramob::cli::RunDrawbar);

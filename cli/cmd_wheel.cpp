@@ -1,0 +1,83 @@
+// terramob wheel: one tire of a vehicle file at a given load and slip(s).
+
+#include <boost/program_options.hpp>
+#include <iostream>
+
+#include "command.hpp"
+#include "model_options.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/error.hpp"
+#include "terramob/slip_list.hpp"
+#include "terramob/vehicle_reader.hpp"
+#include "terramob/wheel_solver.hpp"
+#include "terramob/wheel_writer.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+namespace {
+
+int RunWheel(int argc, char** argv) {
+  std::string vehicle_path, terrain_id, slip_text, out_path;
+  int axle = 1;
+  double load_kN = 0.0, rut_zu_m = 0.0, rut_pu_kPa = 0.0;
+  ModelOptionValues model;
+  po::options_description options("terramob wheel options");
+  options.add_options()("help,h", "print this help")(
+      "vehicle", po::value(&vehicle_path)->required()->value_name("FILE"), "vehicle file (.ini)")(
+      "terrain", po::value(&terrain_id)->required()->value_name("ID"),
+      "terrain id in the database")("axle", po::value(&axle)->default_value(1)->value_name("K"),
+                                    "axle whose tire is used, 1 = front")(
+      "load-kN", po::value(&load_kN)->required()->value_name("W"),
+      "vertical load on the tire [kN]")(
+      "slip", po::value(&slip_text)->required()->value_name("S"),
+      "slip, a list 0.01,0.2,0.9 or a range from:to:step (then one row per slip)")(
+      "rut-zu-m", po::value(&rut_zu_m)->value_name("Z"),
+      "rut left by a preceding wheel: sinkage where unloading began [m]")(
+      "rut-pu-kPa", po::value(&rut_pu_kPa)->value_name("P"),
+      "rut left by a preceding wheel: pressure where unloading began [kPa]")(
+      "out", po::value(&out_path)->value_name("FILE"), "write the CSV here (default: stdout)");
+  AddModelOptions(&options, &model, false);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "usage: terramob wheel --vehicle FILE --terrain ID --axle K --load-kN W "
+                        "--slip S [--rut-zu-m Z --rut-pu-kPa P]\n\n"
+                        "Solves one tire at steady state (SPEC W1-W7) and prints one CSV row, or "
+                        "one per slip with a leading slip column.",
+                        &vm)) {
+    return kExitOk;
+  }
+  if (vm.count("rut-zu-m") != vm.count("rut-pu-kPa")) {
+    throw InputError("--rut-zu-m and --rut-pu-kPa go together: give both or neither");
+  }
+  if (!(rut_zu_m >= 0.0)) ThrowInputError("", 0, "--rut-zu-m", std::to_string(rut_zu_m), ">= 0");
+  if (!(rut_pu_kPa >= 0.0))
+    ThrowInputError("", 0, "--rut-pu-kPa", std::to_string(rut_pu_kPa), ">= 0");
+  if (!(load_kN >= 0.0)) ThrowInputError("", 0, "--load-kN", std::to_string(load_kN), ">= 0");
+  const std::vector<double> slips = ParseSlipSpec(slip_text);
+  const VehicleParams vehicle = ReadVehicleFile(vehicle_path);
+  if (axle < 1 || static_cast<std::size_t>(axle) > vehicle.axles.size()) {
+    ThrowInputError("", 0, "--axle", std::to_string(axle),
+                    "an axle number in [1, " + std::to_string(vehicle.axles.size()) + "]");
+  }
+  const TerrainDatabase db = LoadTerrainDatabase(model);
+  const VehicleOptions vehicle_options = MakeVehicleOptions(model);
+  const WheelModel wheel(db.Find(terrain_id),
+                         vehicle.axles[static_cast<std::size_t>(axle - 1)].tire,
+                         vehicle.ground_clearance_m, vehicle_options.wheel);
+  const RutState rut{rut_zu_m, rut_pu_kPa * 1e3};
+  std::vector<WheelResult> results;
+  results.reserve(slips.size());
+  for (double slip : slips) results.push_back(wheel.Solve(load_kN * 1e3, slip, rut));
+  PrintNotes(wheel.notes());
+  AtomicOutput out(out_path);
+  WriteWheelCsv(out.stream(), results, slip_text.find_first_of(",:") != std::string::npos);
+  out.Commit();
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace terramob::cli
+
+TERRAMOB_REGISTER_COMMAND("wheel", "one tire at a load and slip(s): sinkage, forces, torque, rut",
+                          terramob::cli::RunWheel);

@@ -1,0 +1,64 @@
+#include "model_options.hpp"
+
+#include <iostream>
+
+#include "terramob/data_paths.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+
+void AddModelOptions(po::options_description* options, ModelOptionValues* values,
+                     bool with_multipass) {
+  options->add_options()("terrain-db", po::value(&values->terrain_db)->value_name("DIR"),
+                         "terrain database directory (default: the bundled terrain_db/)")(
+      "bulldozing", po::bool_switch(&values->bulldozing),
+      "add bulldozing resistance (SPEC W6; needs the terrain's gamma_kN_per_m^3)")(
+      "rigid-tire", po::bool_switch(&values->rigid_tire),
+      "treat the tire as a rigid wheel (no deflection, SPEC W1)")(
+      "quadrature-points",
+      po::value(&values->quadrature_points)
+          ->value_name("N")
+          ->default_value(values->quadrature_points),
+      "Gauss-Legendre points per contour segment, 2..64");
+  if (with_multipass) {
+    options->add_options()("no-multipass", po::bool_switch(&values->no_multipass),
+                           "every wheel on virgin soil (SPEC 4)");
+  }
+}
+
+VehicleOptions MakeVehicleOptions(const ModelOptionValues& values) {
+  VehicleOptions options;
+  options.multipass = !values.no_multipass;
+  options.wheel.bulldozing = values.bulldozing;
+  options.wheel.mode_selection =
+      values.rigid_tire ? TireModeSelection::kRigidOnly : TireModeSelection::kAuto;
+  options.wheel.quadrature_points = values.quadrature_points;
+  Validate(options);
+  return options;
+}
+
+TerrainDatabase LoadTerrainDatabase(const ModelOptionValues& values) {
+  return TerrainDatabase::LoadDirectory(values.terrain_db.empty() ? DefaultTerrainDbDir()
+                                                                  : values.terrain_db);
+}
+
+bool ParseCommandLine(int argc, char** argv, const po::options_description& options,
+                      const std::string& usage, po::variables_map* vm) {
+  po::store(po::command_line_parser(argc, argv).options(options).run(), *vm);
+  if (vm->count("help")) {
+    std::cout << usage << "\n\n"
+              << options << "\n"
+              << "exit codes: 0 ok, 1 internal error, 2 bad command line or input file,\n"
+                 "            3 output file could not be written\n";
+    return false;
+  }
+  po::notify(*vm);
+  return true;
+}
+
+void PrintNotes(const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) std::cerr << "note: " << note << "\n";
+}
+
+}  // namespace terramob::cli

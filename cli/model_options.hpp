@@ -1,0 +1,42 @@
+#pragma once
+// Options shared by the commands that run the model: where the terrain
+// database is, and the model switches (multi-pass, bulldozing, tire mode,
+// quadrature). Parsing only; the model lives in the library.
+
+#include <boost/program_options.hpp>
+#include <string>
+
+#include "terramob/terrain.hpp"
+#include "terramob/terrain_db_reader.hpp"
+#include "terramob/vehicle_options.hpp"
+
+namespace terramob::cli {
+
+struct ModelOptionValues {
+  std::string terrain_db;
+  bool no_multipass = false;
+  bool bulldozing = false;
+  bool rigid_tire = false;
+  int quadrature_points = WheelOptions{}.quadrature_points;
+};
+
+/// Adds --terrain-db, --no-multipass, --bulldozing, --rigid-tire,
+/// --quadrature-points (the latter three with `wheel_only` too).
+void AddModelOptions(boost::program_options::options_description* options,
+                     ModelOptionValues* values, bool with_multipass);
+
+/// The VehicleOptions the values describe (validated).
+VehicleOptions MakeVehicleOptions(const ModelOptionValues& values);
+
+/// Loads the terrain database directory named by --terrain-db (or the default).
+TerrainDatabase LoadTerrainDatabase(const ModelOptionValues& values);
+
+/// Parses argv into `vm`; prints --help and returns false when asked.
+bool ParseCommandLine(int argc, char** argv,
+                      const boost::program_options::options_description& options,
+                      const std::string& usage, boost::program_options::variables_map* vm);
+
+/// Prints the model's notes (plastic unloading, no rubber data, ...) on stderr.
+void PrintNotes(const std::vector<std::string>& notes);
+
+}  // namespace terramob::cli

@@ -1,0 +1,192 @@
+// `terramob vehicle`: reads a vehicle file and prints its derived static
+// quantities: weight, wheelbase, static axle loads (SPEC V1), load per tire,
+// flat contact on a rigid surface (SPEC W1/W5), driven axles and whether
+// consecutive axles run in each other's ruts (SPEC 4).
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/axle_loads.hpp"
+#include "terramob/error.hpp"
+#include "terramob/number_format.hpp"
+#include "terramob/track_overlap.hpp"
+#include "terramob/vehicle_reader.hpp"
+#include "terramob/wheel_solver.hpp"
+
+namespace terramob::cli {
+namespace {
+
+namespace po = boost::program_options;
+
+constexpr double kKNPerN = 1e-3;
+
+/// Everything the command prints, per axle.
+struct AxleSummary {
+  double load_N = 0.0;
+  double tire_load_N = 0.0;
+  double contact_length_m = 0.0;   // flat contact on a rigid surface, l = W_tire / (pg b), SPEC W1
+  double deflection_m = 0.0;       // HardSurfaceDeflection (SPEC W1/W5)
+  bool bottomed = false;           // l >= 2 r: the tire cannot carry its load at pg
+  bool overlaps_previous = false;  // SPEC 4, meaningless for the front axle
+};
+
+std::vector<AxleSummary> Summarise(const VehicleParams& v, AxleLoadResult* result) {
+  std::vector<double> loads;
+  *result = ComputeAxleLoads(v, 0.0, 0.0, {}, &loads);
+  std::vector<AxleSummary> axles(v.axles.size());
+  for (std::size_t k = 0; k < v.axles.size(); ++k) {
+    axles[k].load_N = loads[k];
+    axles[k].tire_load_N = loads[k] / v.axles[k].tires;
+    const TireParams& tire = v.axles[k].tire;
+    axles[k].contact_length_m = axles[k].tire_load_N / (tire.ground_pressure_Pa * tire.width_m);
+    axles[k].deflection_m = HardSurfaceDeflection(tire, axles[k].tire_load_N);
+    axles[k].bottomed = axles[k].contact_length_m >= 2.0 * tire.radius_m;
+    axles[k].overlaps_previous = k > 0 && TracksOverlap(v.axles[k - 1], v.axles[k]);
+  }
+  return axles;
+}
+
+std::string Fixed(double value, int decimals) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value == 0.0 ? 0.0 : value);
+  return buffer;
+}
+
+std::string Pad(const std::string& text, std::size_t width) {
+  return text.size() >= width ? text : std::string(width - text.size(), ' ') + text;
+}
+
+std::string DrivenList(const VehicleParams& v) {
+  std::string list;
+  for (std::size_t k = 0; k < v.axles.size(); ++k) {
+    if (v.axles[k].driven) list += (list.empty() ? "" : ", ") + std::to_string(k + 1);
+  }
+  return list;
+}
+
+std::string OverlapText(const VehicleParams& v, std::size_t k, const AxleSummary& axle) {
+  if (k == 0) return "-";
+  const double difference = std::abs(v.axles[k].track_m - v.axles[k - 1].track_m);
+  return std::string(axle.overlaps_previous ? "yes" : "no") + " (track difference " +
+         Fixed(difference, 4) + " m)";
+}
+
+void WriteTable(const VehicleParams& v, const std::string& path,
+                const std::vector<AxleSummary>& axles, const AxleLoadResult& result,
+                std::ostream& out) {
+  out << "vehicle       " << v.name << "  (" << path << ")\n"
+      << "total weight  " << Fixed(v.weight_N * kKNPerN, 3) << " kN\n"
+      << "wheelbase     " << Fixed(v.Wheelbase(), 4) << " m\n"
+      << "CG            " << Fixed(v.cg_x_m, 4) << " m behind axle 1, " << Fixed(v.cg_height_m, 4)
+      << " m above ground\n"
+      << "axles         " << v.axles.size() << ", driven: " << DrivenList(v) << "\n\n"
+      << "Static loads on level ground without drawbar pull (SPEC V1); flat contact of one tire\n"
+         "on a rigid surface at its static load, l = W_tire/(pg b), delta = r - sqrt(r^2 - "
+         "l^2/4)\n(SPEC W1/W5); ruts: the axle's tires run in the previous axle's ruts (SPEC 4).\n"
+      << "axle  position_m  track_m  driven  tires   load_kN  tire_load_kN  contact_m  "
+         "deflection_m  in_previous_ruts\n";
+  for (std::size_t k = 0; k < axles.size(); ++k) {
+    const AxleParams& a = v.axles[k];
+    const AxleSummary& s = axles[k];
+    out << Pad(std::to_string(k + 1), 4) << Pad(Fixed(a.position_m, 4), 12)
+        << Pad(Fixed(a.track_m, 4), 9) << Pad(a.driven ? "yes" : "no", 8)
+        << Pad(std::to_string(a.tires), 7) << Pad(Fixed(s.load_N * kKNPerN, 3), 10)
+        << Pad(Fixed(s.tire_load_N * kKNPerN, 3), 14) << Pad(Fixed(s.contact_length_m, 4), 11)
+        << Pad(s.bottomed ? "bottomed" : Fixed(s.deflection_m, 5), 14) << "  "
+        << OverlapText(v, k, s) << "\n";
+  }
+  if (result.lift_off) {
+    out << "\nwarning: axle " << result.lifted_axle + 1
+        << " has a negative static load (it would lift off); loads are the unclamped linear "
+           "solution\n";
+  }
+}
+
+std::string CsvText(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+void CsvRow(std::ostream& out, const std::string& quantity, const std::string& value,
+            const char* unit) {
+  out << quantity << "," << CsvText(value) << "," << unit << "\n";
+}
+
+void WriteCsv(const VehicleParams& v, const std::vector<AxleSummary>& axles,
+              const AxleLoadResult& result, std::ostream& out) {
+  out << "quantity,value,unit\n";
+  CsvRow(out, "name", v.name, "-");
+  CsvRow(out, "total_weight", FormatNumber(v.weight_N * kKNPerN), "kN");
+  CsvRow(out, "wheelbase", FormatNumber(v.Wheelbase()), "m");
+  CsvRow(out, "axle_count", std::to_string(v.axles.size()), "-");
+  CsvRow(out, "lift_off", result.lift_off ? "true" : "false", "-");
+  for (std::size_t k = 0; k < axles.size(); ++k) {
+    const std::string axle = "axle" + std::to_string(k + 1) + "_";
+    const AxleSummary& s = axles[k];
+    CsvRow(out, axle + "driven", v.axles[k].driven ? "true" : "false", "-");
+    CsvRow(out, axle + "tires", std::to_string(v.axles[k].tires), "-");
+    CsvRow(out, axle + "static_load", FormatNumber(s.load_N * kKNPerN), "kN");
+    CsvRow(out, axle + "tire_load", FormatNumber(s.tire_load_N * kKNPerN), "kN");
+    CsvRow(out, axle + "flat_contact_length", FormatNumber(s.contact_length_m), "m");
+    CsvRow(out, axle + "hard_surface_deflection", FormatNumber(s.deflection_m), "m");
+    CsvRow(out, axle + "tire_bottomed", s.bottomed ? "true" : "false", "-");
+    if (k > 0) {
+      CsvRow(out, axle + "in_previous_ruts", s.overlaps_previous ? "true" : "false", "-");
+    }
+  }
+}
+
+int RunVehicle(int argc, char** argv) {
+  std::string vehicle_arg;
+  std::string format;
+  std::string output;
+  po::options_description options(
+      "terramob vehicle: derived static quantities of a vehicle file\n\n"
+      "usage: terramob vehicle --vehicle FILE [--format table|csv] [--output FILE]\n\n"
+      "options");
+  options.add_options()("help,h", "show this help")(
+      "vehicle", po::value(&vehicle_arg)->required(),
+      "vehicle file (vehicles/README.md); a bare name such as fed_alpha finds the bundled "
+      "vehicles/NAME.ini")("format", po::value(&format)->default_value("table"),
+                           "table (human-readable) or csv (quantity,value,unit; full precision)")(
+      "output,o", po::value(&output)->default_value("-"), "output file, - for stdout");
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
+  if (vm.count("help")) {
+    std::cout << options
+              << "\nexit codes: 0 ok, 1 internal error, 2 bad command line or input "
+                 "file, 3 output file could not be written\n";
+    return kExitOk;
+  }
+  po::notify(vm);
+  if (format != "table" && format != "csv") {
+    ThrowInputError("", 0, "--format", format, "table or csv");
+  }
+  const std::string path = ResolveVehicleFile(vehicle_arg);
+  const VehicleParams vehicle = ReadVehicleFile(path);
+  AxleLoadResult result;
+  const std::vector<AxleSummary> axles = Summarise(vehicle, &result);
+  AtomicOutput out(output);
+  if (format == "csv") {
+    WriteCsv(vehicle, axles, result, out.stream());
+  } else {
+    WriteTable(vehicle, path, axles, result, out.stream());
+  }
+  out.Commit();
+  return kExitOk;
+}
+
+}  // namespace
+
+TERRAMOB_REGISTER_COMMAND("vehicle", "derived static quantities of a vehicle file (SPEC V1)",
+                          RunVehicle);
+
+}  // namespace terramob::cli

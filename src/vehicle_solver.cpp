@@ -70,7 +70,8 @@ double VehicleModel::FreeRollingSlip(std::size_t axle, double load_N, const RutS
                                      double slip_max, WheelResult* wheel) const {
   const WheelModel& model = wheels_[axle];
   auto torque = [&](double slip) {
-    *wheel = model.Solve(load_N, slip, rut);
+    const WheelResult previous = *wheel;
+    *wheel = model.Solve(load_N, slip, rut, previous.load_N > 0.0 ? &previous : nullptr);
     return wheel->torque_Nm;
   };
   // A towed wheel on soil needs a slight skid: T(0) >= 0 > T(-1).
@@ -90,6 +91,9 @@ double VehicleModel::FreeRollingSlip(std::size_t axle, double load_N, const RutS
 
 void VehicleModel::SolveWheels(double slip, const std::vector<double>& loads_N,
                                VehicleState* state) const {
+  // Wheels already in the state (previous V3 iteration or previous slip)
+  // warm-start the new solves.
+  const bool have_hints = state->axles.size() == vehicle_.axles.size();
   state->axles.resize(vehicle_.axles.size());
   for (std::size_t k = 0; k < vehicle_.axles.size(); ++k) {
     const AxleParams& axle = vehicle_.axles[k];
@@ -103,8 +107,9 @@ void VehicleModel::SolveWheels(double slip, const std::vector<double>& loads_N,
     const double tire_load = loads_N[k] / axle.tires;
     if (axle.driven) {
       out.slip = slip;
-      out.wheel = wheels_[k].Solve(tire_load, slip, rut);
+      out.wheel = wheels_[k].Solve(tire_load, slip, rut, have_hints ? &out.wheel : nullptr);
     } else {
+      if (!have_hints) out.wheel = WheelResult{};
       out.slip = FreeRollingSlip(k, tire_load, rut, slip, &out.wheel);
     }
   }
@@ -153,8 +158,10 @@ VehicleState VehicleModel::SolveAtDrawbar(double slip, double slope_rad, double 
   return state;
 }
 
-VehicleState VehicleModel::Solve(double slip, double slope_rad, double drawbar_guess_N) const {
+VehicleState VehicleModel::Solve(double slip, double slope_rad, double drawbar_guess_N,
+                                 const VehicleState* previous) const {
   VehicleState state;
+  if (previous) state.axles = previous->axles;
   state.slip = slip;
   state.slope_rad = slope_rad;
   state.weight_N = vehicle_.weight_N;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "terramob/bulldozing.hpp"
 #include "terramob/error.hpp"
@@ -13,6 +14,76 @@ namespace {
 // Relative bracket width below which a root is accepted whatever f says
 // (the contact integrals are smooth; this only stops a stalled search).
 constexpr double kRootXTol = 1e-13;  // [m]
+
+/// Fz(x) - Wz for the unknown x of one mode (z0 rigid, delta elastic). It
+/// keeps the last two evaluations: the integrals of the root are reused,
+/// and their secant is dFz/dx for the next warm start.
+template <typename IntegrateAt>
+class VerticalBalance {
+ public:
+  VerticalBalance(IntegrateAt integrate, double load_N) : integrate_(integrate), load_N_(load_N) {}
+  double operator()(double x) {
+    prev_x_ = x_;
+    prev_f_ = f_;
+    last_ = integrate_(x);
+    x_ = x;
+    f_ = last_.vertical_N - load_N_;
+    ++evaluations_;
+    return f_;
+  }
+  const ContactIntegrals& IntegralsAt(double x) {
+    if (x != x_) (*this)(x);
+    return last_;
+  }
+  /// [N/m] secant of the last two evaluations, 0 when unknown.
+  double Slope() const {
+    const double dx = x_ - prev_x_;
+    return std::isfinite(dx) && dx != 0.0 ? (f_ - prev_f_) / dx : 0.0;
+  }
+  int evaluations() const { return evaluations_; }
+
+ private:
+  IntegrateAt integrate_;
+  double load_N_;
+  ContactIntegrals last_;
+  double x_ = std::numeric_limits<double>::quiet_NaN(), f_ = 0.0;
+  double prev_x_ = std::numeric_limits<double>::quiet_NaN(), prev_f_ = 0.0;
+  int evaluations_ = 0;
+};
+
+/// Secant steps from a previous solution x0 with its slope dFz/dx, staying
+/// inside the mode's domain (lo, hi); Brent once the root is bracketed.
+/// False when a step leaves the domain (the mode may have changed) or the
+/// search stalls: the caller then solves from scratch.
+template <typename F>
+bool WarmSolve(F& f, double x0, double slope, double lo, double hi, double f_tol,
+               int max_evaluations, RootResult* out) {
+  constexpr int kMaxSecantSteps = 4;
+  if (!(x0 > lo && x0 < hi)) return false;
+  double xa = x0, fa = f(xa);
+  if (std::fabs(fa) <= f_tol) {
+    *out = {xa, fa, 1, true};
+    return true;
+  }
+  for (int step = 0; step < kMaxSecantSteps; ++step) {
+    const double xb = xa - fa / slope;
+    if (!(xb > lo && xb < hi)) return false;
+    const double fb = f(xb);
+    if (std::fabs(fb) <= f_tol) {
+      *out = {xb, fb, step + 2, true};
+      return true;
+    }
+    if ((fa < 0.0) != (fb < 0.0)) {
+      *out = SolveBrent(f, xa, fa, xb, fb, f_tol, kRootXTol, max_evaluations);
+      return out->converged;
+    }
+    slope = (fb - fa) / (xb - xa);
+    if (!(slope > 0.0)) return false;
+    xa = xb;
+    fa = fb;
+  }
+  return false;
+}
 
 }  // namespace
 
@@ -120,7 +191,8 @@ ContactIntegrals WheelModel::Integrate(const ContactSoil& soil, double z0, doubl
   return IntegrateContact(shape, soil, *rule_);
 }
 
-WheelResult WheelModel::Solve(double load_N, double slip, const RutState& rut) const {
+WheelResult WheelModel::Solve(double load_N, double slip, const RutState& rut,
+                              const WheelResult* hint) const {
   if (hard_surface_) return SolveHardSurface(load_N, slip);
   const ContactSoil soil = MakeSoil(slip, rut);
   const double surface = soil.path.surface_m;
@@ -129,94 +201,84 @@ WheelResult WheelModel::Solve(double load_N, double slip, const RutState& rut) c
     ContactIntegrals none;
     none.rut_out = rut;
     none.residual_rut_m = surface;
-    return Finish(0.0, slip, surface, surface, 0.0, none, 0, true);
+    return Finish(0.0, slip, surface, surface, 0.0, none, 0, true, 0.0);
   }
+  const double f_tol = options_.vertical_tolerance * load_N;
   const double hub_depth = surface + r * (1.0 - 1e-9);  // theta_e = 90 deg
-  if (options_.mode_selection == TireModeSelection::kRigidOnly) {
-    const ContactIntegrals at_hub = Integrate(soil, hub_depth, 0.0, slip);
-    if (at_hub.vertical_N < load_N) {
-      WheelResult out = Finish(load_N, slip, surface, hub_depth, 0.0, at_hub, 1, true);
-      out.status = ImmobilisedStatus();
-      return out;
-    }
-    return SolveRigid(load_N, slip, soil, hub_depth, at_hub.vertical_N - load_N, 1);
-  }
+  const bool rigid_only = options_.mode_selection == TireModeSelection::kRigidOnly;
   // W1: the rigid solution stays rigid iff it carries Wz before its deepest
   // (largest) pressure exceeds pg, i.e. iff Fz_rigid(z(pg)) >= Wz, since Fz
   // rises with z0 and the largest pressure p(z0) rises with z0. A rigid
   // contour cannot go below the hub.
-  const double z_pg = std::max(soil.path.Sinkage(tire_.ground_pressure_Pa), surface);
+  const double z_pg =
+      rigid_only ? hub_depth : std::max(soil.path.Sinkage(tire_.ground_pressure_Pa), surface);
   const double z_rigid_max = std::min(z_pg, hub_depth);
-  const ContactIntegrals rigid_at_max = Integrate(soil, z_rigid_max, 0.0, slip);
-  const double f = rigid_at_max.vertical_N - load_N;
-  if (f >= 0.0) return SolveRigid(load_N, slip, soil, z_rigid_max, f, 1);
+  // The contour centre must stay above the soil surface: delta < r - (z0 - surface).
+  const double delta_hub = (r - (z_pg - surface)) * (1.0 - 1e-9);
+  auto rigid_at = [&](double z0) { return Integrate(soil, z0, 0.0, slip); };
+  auto elastic_at = [&](double delta) { return Integrate(soil, z_pg, delta, slip); };
+  VerticalBalance rigid(rigid_at, load_N);
+  VerticalBalance elastic(elastic_at, load_N);
+
+  // Warm start: a root found inside one mode's domain proves that mode,
+  // since Fz is monotone in the unknown (no mode test needed).
+  RootResult root;
+  if (hint && hint->status == WheelStatus::kOk && hint->balance_slope > 0.0) {
+    if (hint->mode == WheelMode::kRigid &&
+        WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, surface, z_rigid_max, f_tol,
+                  options_.max_evaluations, &root)) {
+      return FinishMode(load_N, slip, surface, root.x, 0.0, rigid, true);
+    }
+    if (hint->mode == WheelMode::kElastic && z_pg < hub_depth &&
+        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, 0.0, delta_hub, f_tol,
+                  options_.max_evaluations, &root)) {
+      return FinishMode(load_N, slip, surface, z_pg, root.x, elastic, true);
+    }
+  }
+
+  const double f_rigid_max = rigid(z_rigid_max);
+  if (f_rigid_max >= 0.0) {
+    root = SolveBrent(rigid, surface, -load_N, z_rigid_max, f_rigid_max, f_tol, kRootXTol,
+                      options_.max_evaluations);
+    return FinishMode(load_N, slip, surface, root.x, 0.0, rigid, root.converged);
+  }
   if (z_pg >= hub_depth) {
-    WheelResult out = Finish(load_N, slip, surface, hub_depth, 0.0, rigid_at_max, 1, true);
+    WheelResult out = FinishMode(load_N, slip, surface, z_rigid_max, 0.0, rigid, true);
     out.status = ImmobilisedStatus();
     return out;
   }
-  return SolveElastic(load_N, slip, soil, z_pg, f, 1);
-}
-
-WheelResult WheelModel::SolveRigid(double load_N, double slip, const ContactSoil& soil,
-                                   double z_max, double f_at_z_max, int evaluations) const {
-  ContactIntegrals last;
-  double last_x = -1.0;
-  auto f = [&](double z0) {
-    last = Integrate(soil, z0, 0.0, slip);
-    last_x = z0;
-    return last.vertical_N - load_N;
-  };
-  double lo = soil.path.surface_m, f_lo = -load_N, hi = z_max, f_hi = f_at_z_max;
-  const RootResult root = SolveBrent(f, lo, f_lo, hi, f_hi, options_.vertical_tolerance * load_N,
-                                     kRootXTol, options_.max_evaluations);
-  const bool reuse = root.x == last_x;
-  const ContactIntegrals c = reuse ? last : Integrate(soil, root.x, 0.0, slip);
-  return Finish(load_N, slip, soil.path.surface_m, root.x, 0.0, c,
-                evaluations + root.evaluations + (reuse ? 0 : 1), root.converged);
-}
-
-WheelResult WheelModel::SolveElastic(double load_N, double slip, const ContactSoil& soil, double z0,
-                                     double f_at_zero, int evaluations) const {
-  const double r = tire_.radius_m;
-  // The contour centre must stay above the soil surface: delta < r - (z0 - surface).
-  const double delta_hub = (r - (z0 - soil.path.surface_m)) * (1.0 - 1e-9);
-  ContactIntegrals last;
-  double last_x = -1.0;
-  auto f = [&](double delta) {
-    last = Integrate(soil, z0, delta, slip);
-    last_x = delta;
-    return last.vertical_N - load_N;
-  };
-  double lo = 0.0, f_lo = f_at_zero;
-  // The flat alone carrying Wz bounds delta from above (the arcs add support).
+  // Elastic: Fz(delta = 0) is the rigid contour at z(pg), known < Wz. The
+  // flat alone carrying Wz bounds delta from above (the arcs add support).
+  double lo = 0.0, f_lo = f_rigid_max;
   double hi = std::min(HardSurfaceDeflection(tire_, load_N), delta_hub);
-  double f_hi = f(hi);
-  ++evaluations;
+  double f_hi = elastic(hi);
   while (f_hi < 0.0 && hi < delta_hub) {
     lo = hi;
     f_lo = f_hi;
     hi = std::min(2.0 * hi, delta_hub);
-    f_hi = f(hi);
-    ++evaluations;
+    f_hi = elastic(hi);
   }
   if (f_hi < 0.0) {
-    WheelResult out = Finish(load_N, slip, soil.path.surface_m, z0, hi,
-                             Integrate(soil, z0, hi, slip), evaluations + 1, true);
+    WheelResult out = FinishMode(load_N, slip, surface, z_pg, hi, elastic, true);
     out.status = ImmobilisedStatus();
     return out;
   }
-  const RootResult root = SolveBrent(f, lo, f_lo, hi, f_hi, options_.vertical_tolerance * load_N,
-                                     kRootXTol, options_.max_evaluations);
-  const bool reuse = root.x == last_x;
-  const ContactIntegrals c = reuse ? last : Integrate(soil, z0, root.x, slip);
-  return Finish(load_N, slip, soil.path.surface_m, z0, root.x, c,
-                evaluations + root.evaluations + (reuse ? 0 : 1), root.converged);
+  root = SolveBrent(elastic, lo, f_lo, hi, f_hi, f_tol, kRootXTol, options_.max_evaluations);
+  return FinishMode(load_N, slip, surface, z_pg, root.x, elastic, root.converged);
+}
+
+template <typename Balance>
+WheelResult WheelModel::FinishMode(double load_N, double slip, double surface_m, double z0,
+                                   double delta, Balance& balance, bool converged) const {
+  const double x = delta > 0.0 ? delta : z0;
+  const ContactIntegrals& c = balance.IntegralsAt(x);
+  return Finish(load_N, slip, surface_m, z0, delta, c, balance.evaluations(), converged,
+                balance.Slope());
 }
 
 WheelResult WheelModel::Finish(double load_N, double slip, double surface_m, double z0,
                                double delta, const ContactIntegrals& c, int evaluations,
-                               bool converged) const {
+                               bool converged, double balance_slope) const {
   WheelResult out;
   out.mode = delta > 0.0 ? WheelMode::kElastic : WheelMode::kRigid;
   out.load_N = load_N;
@@ -245,6 +307,7 @@ WheelResult WheelModel::Finish(double load_N, double slip, double surface_m, dou
   out.rut = c.rut_out;
   out.residual_rut_m = c.residual_rut_m;
   out.evaluations = evaluations;
+  out.balance_slope = balance_slope;
   if (!converged) {
     out.status = WheelStatus::kNotConverged;
   } else if (c.hub_reached || z0 >= tire_.radius_m) {

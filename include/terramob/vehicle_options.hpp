@@ -11,9 +11,9 @@ struct VehicleOptions {
   /// false gives every wheel virgin soil (--no-multipass).
   bool multipass = true;
   /// V3 tolerance on the drawbar pull / load-transfer fixed point, relative
-  /// to the vehicle weight: |DP_(k+1) - DP_k| <= tol W (1e-7 W = 5 mN for
-  /// the FED-Alpha, far below what any test can measure).
-  double drawbar_tolerance = 1e-7;
+  /// to the vehicle weight: |DP_(k+1) - DP_k| <= tol W (1e-6 W = 0.05 N for
+  /// the FED-Alpha, four orders below the resolution of a drawbar test).
+  double drawbar_tolerance = 1e-6;
   int max_iterations = 50;  ///< V3 iterations before "not-converged"
 };
 

@@ -60,8 +60,11 @@ class VehicleModel {
                const VehicleOptions& options = {});
 
   /// V3: the equilibrium at slip i on slope alpha, DP iterated with the axle
-  /// loads. `drawbar_guess_N` starts the iteration (e.g. the previous slip's DP).
-  VehicleState Solve(double slip, double slope_rad, double drawbar_guess_N = 0.0) const;
+  /// loads. `drawbar_guess_N` starts the iteration (e.g. the previous slip's
+  /// DP); `previous` (optional), a state at a nearby slip or slope, warm-starts
+  /// the wheel solves. Neither changes the answer beyond the tolerances.
+  VehicleState Solve(double slip, double slope_rad, double drawbar_guess_N = 0.0,
+                     const VehicleState* previous = nullptr) const;
 
   /// The state with the axle loads taken at a given drawbar pull DP (no V3
   /// iteration): DP in the result is then what the wheels deliver.

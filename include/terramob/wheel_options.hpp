@@ -12,9 +12,11 @@ enum class TireModeSelection {
 struct WheelOptions {
   TireModeSelection mode_selection = TireModeSelection::kAuto;
   /// Gauss-Legendre points per contour segment (front arc above and below
-  /// the previous rut bottom, flat, rear arc). 12 keeps the W4 compaction
-  /// identity to < 1e-5 relative for n >= 0.5 (tests/wheel_contact_test.cpp).
-  int quadrature_points = 12;
+  /// the previous rut bottom, flat, rear arc). 8 gives the FED-Alpha's DP/W
+  /// on the KRC soils within 1e-6 of the 64-point value (docs/MODEL.md,
+  /// "Quadrature"); 12 keeps the W4 compaction identity to 1e-5 relative
+  /// (tests/wheel_contact_test.cpp).
+  int quadrature_points = 8;
   /// Vertical balance tolerance, relative to the wheel load: |Fz - Wz| <= tol Wz.
   double vertical_tolerance = 1e-7;
   /// Evaluations of the contact integrals allowed per root solve.

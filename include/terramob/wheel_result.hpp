@@ -44,6 +44,9 @@ struct WheelResult {
   RutState rut;                          ///< (zu, pu) left for the next wheel (W7)
   double residual_rut_m = 0.0;           ///< [m] ze, rut depth after rebound (T2)
   int evaluations = 0;                   ///< contact integral evaluations used
+  /// [N/m] dFz/d(unknown) at the solution (unknown: z0 rigid, delta elastic),
+  /// for warm starts; 0 when unknown.
+  double balance_slope = 0.0;
 };
 
 }  // namespace terramob

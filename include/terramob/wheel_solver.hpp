@@ -27,8 +27,12 @@ class WheelModel {
   /// Solves the wheel under vertical load Wz [N] at slip i on soil in state
   /// `rut` (virgin by default). Cost: one contact evaluation for the mode
   /// decision (W1) plus a Brent solve, typically 4-6 evaluations in all.
-  /// Never throws for a physical outcome: the status says what happened.
-  WheelResult Solve(double load_N, double slip, const RutState& rut = {}) const;
+  /// `hint` (optional) is a solution at a nearby load, slip or rut: the root
+  /// search then starts from it (2-3 evaluations instead of 4-7); the answer
+  /// is the same to the vertical tolerance. Never throws for a physical
+  /// outcome: the status says what happened.
+  WheelResult Solve(double load_N, double slip, const RutState& rut = {},
+                    const WheelResult* hint = nullptr) const;
 
   /// Statements about the model on this terrain that belong in the output
   /// (plastic unloading, soil-only shear, no bulldozing, ...).
@@ -39,13 +43,13 @@ class WheelModel {
  private:
   ContactSoil MakeSoil(double slip, const RutState& rut) const;
   WheelResult SolveHardSurface(double load_N, double slip) const;
-  WheelResult SolveRigid(double load_N, double slip, const ContactSoil& soil, double z_max,
-                         double f_at_z_max, int evaluations) const;
-  WheelResult SolveElastic(double load_N, double slip, const ContactSoil& soil, double z0,
-                           double f_at_zero, int evaluations) const;
+  template <typename Balance>
+  WheelResult FinishMode(double load_N, double slip, double surface_m, double z0, double delta,
+                         Balance& balance, bool converged) const;
   WheelStatus ImmobilisedStatus() const;
   WheelResult Finish(double load_N, double slip, double surface_m, double z0, double delta,
-                     const ContactIntegrals& c, int evaluations, bool converged) const;
+                     const ContactIntegrals& c, int evaluations, bool converged,
+                     double balance_slope) const;
   ContactIntegrals Integrate(const ContactSoil& soil, double z0, double delta, double slip) const;
 
   TireParams tire_;

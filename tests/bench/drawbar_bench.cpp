@@ -1,0 +1,38 @@
+// A 100-point FED-Alpha drawbar table with multi-pass and load transfer (issue target: <= 2 ms).
+#include <benchmark/benchmark.h>
+
+#include "terramob/drawbar_table.hpp"
+#include "terramob/slip_list.hpp"
+#include "terramob/terrain_db_reader.hpp"
+#include "terramob/vehicle_reader.hpp"
+
+namespace {
+
+const std::string kSource = TERRAMOB_SOURCE_DIR;
+
+void DrawbarTable(benchmark::State& state, const char* terrain_id) {
+  const auto db = terramob::TerrainDatabase::LoadDirectory(kSource + "/terrain_db");
+  const auto vehicle = terramob::ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
+  const terramob::VehicleModel model(vehicle, db.Find(terrain_id));
+  const std::vector<double> slips = terramob::MakeSlipRange(0.01, 1.0, 0.01);
+  int iterations = 0;
+  for (const auto& row : terramob::ComputeDrawbarTable(model, slips, 0.0))
+    iterations += row.iterations;
+  state.SetLabel(std::to_string(iterations) + " V3 iterations per table");
+  for (auto _ : state) benchmark::DoNotOptimize(terramob::ComputeDrawbarTable(model, slips, 0.0));
+}
+
+void BM_DrawbarTable100_CgsDry0629(benchmark::State& s) {
+  DrawbarTable(s, "krc_cgs_dry_2018_06_29");
+}
+void BM_DrawbarTable100_FgsDry0605(benchmark::State& s) {
+  DrawbarTable(s, "krc_fgs_dry_2018_06_05");
+}
+void BM_DrawbarTable100_FgsWet0605(benchmark::State& s) {
+  DrawbarTable(s, "krc_fgs_wet_2018_06_05");
+}
+BENCHMARK(BM_DrawbarTable100_CgsDry0629)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DrawbarTable100_FgsDry0605)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DrawbarTable100_FgsWet0605)->Unit(benchmark::kMillisecond);
+
+}  // namespace

@@ -173,3 +173,22 @@ TEST(SlipList, RangesAndLists) {
 
 }  // namespace
 }  // namespace terramob
+
+namespace terramob {
+namespace {
+
+TEST(VehicleSolverWarmStart, PreviousStateDoesNotChangeTheAnswer) {
+  const VehicleModel model(
+      ReadVehicleFile(std::string(TERRAMOB_SOURCE_DIR) + "/vehicles/fed_alpha.ini"),
+      TerrainDatabase::LoadDirectory(std::string(TERRAMOB_SOURCE_DIR) + "/terrain_db")
+          .Find("krc_fgs_wet_2018_06_05"));
+  const VehicleState previous = model.Solve(0.30, 0.0);
+  const VehicleState cold = model.Solve(0.31, 0.0);
+  const VehicleState warm = model.Solve(0.31, 0.0, previous.drawbar_N, &previous);
+  ASSERT_EQ(warm.status, VehicleStatus::kOk);
+  EXPECT_NEAR(warm.DrawbarCoeff(), cold.DrawbarCoeff(), 2e-6);  // two V3 tolerances
+  EXPECT_NEAR(warm.rut_depth_m, cold.rut_depth_m, 1e-6);
+}
+
+}  // namespace
+}  // namespace terramob

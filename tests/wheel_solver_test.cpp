@@ -292,3 +292,42 @@ TEST(WheelSolver, BulldozingNeedsGammaAndTheOption) {
 
 }  // namespace
 }  // namespace terramob
+
+namespace terramob {
+namespace {
+
+TEST(WheelSolverWarmStart, GivesTheColdAnswerWithFewerEvaluations) {
+  for (const TerrainParams& terrain : {testing::KrcCgsDry0605(), testing::KrcFgsWet0605()}) {
+    for (double load : {13922.0, 20000.0}) {  // rigid and elastic on CGS dry
+      const WheelModel model(terrain, testing::FedAlphaTire(), 0.4064);
+      const WheelResult previous = model.Solve(load * 1.01, 0.30);
+      const WheelResult cold = model.Solve(load, 0.31);
+      const WheelResult warm = model.Solve(load, 0.31, {}, &previous);
+      ASSERT_EQ(warm.status, WheelStatus::kOk);
+      EXPECT_EQ(warm.mode, cold.mode);
+      // Both meet the vertical balance to 1e-7 Wz; the unknowns agree accordingly.
+      EXPECT_NEAR(warm.sinkage_m, cold.sinkage_m, 1e-7);
+      EXPECT_NEAR(warm.deflection_m, cold.deflection_m, 1e-7);
+      EXPECT_NEAR(warm.thrust_N, cold.thrust_N, 1e-5 * load);
+      EXPECT_LT(warm.evaluations, cold.evaluations) << terrain.id << " " << load;
+      EXPECT_GT(cold.balance_slope, 0.0);
+    }
+  }
+}
+
+TEST(WheelSolverWarmStart, AHintFromTheOtherModeStillGivesTheRightMode) {
+  const WheelModel model(testing::KrcCgsDry0605(), testing::FedAlphaTire(), 0.4064);
+  const WheelResult rigid = model.Solve(8000.0, 0.2);
+  const WheelResult elastic = model.Solve(30000.0, 0.2);
+  ASSERT_EQ(rigid.mode, WheelMode::kRigid);
+  ASSERT_EQ(elastic.mode, WheelMode::kElastic);
+  const WheelResult a = model.Solve(30000.0, 0.2, {}, &rigid);
+  const WheelResult b = model.Solve(8000.0, 0.2, {}, &elastic);
+  EXPECT_EQ(a.mode, WheelMode::kElastic);
+  EXPECT_NEAR(a.deflection_m, elastic.deflection_m, 1e-7);
+  EXPECT_EQ(b.mode, WheelMode::kRigid);
+  EXPECT_NEAR(b.sinkage_m, rigid.sinkage_m, 1e-7);
+}
+
+}  // namespace
+}  // namespace terramob

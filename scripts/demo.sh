@@ -16,7 +16,7 @@ build_dir=${TERRAMOB_BUILD_DIR:-build}
 jobs=${TERRAMOB_JOBS:-$(nproc)}
 
 # ---- The demo command: terramob's arguments (edit this one line) ---------
-demo_args=(wheel --vehicle vehicles/fed_alpha.ini --terrain krc_cgs_dry_2018_06_29 --axle 1 --load-kN 13.9 --slip 0.01:1:0.01)
+demo_args=(drawbar --vehicle vehicles/fed_alpha.ini --terrain krc_cgs_dry_2018_06_29 --format table)
 # ----------------------------------------------------------------------------
 
 bash scripts/install-deps.sh

@@ -432,7 +432,12 @@ std::string ReadText(const std::string& path) {
   }
   std::ostringstream text;
   text << in.rdbuf();
-  return text.str();
+  std::string content = text.str();
+  // A UTF-8 byte order mark (some editors write one) would glue itself to
+  // the first line for both parsers.
+  const std::string bom = "\xEF\xBB\xBF";
+  if (content.compare(0, bom.size(), bom) == 0) content.erase(0, bom.size());
+  return content;
 }
 
 /// Parses with Boost's config-file parser (every key unregistered, checked

@@ -153,6 +153,15 @@ TEST(VehicleReader, InlineCommentsAndSpacesAreAccepted) {
   EXPECT_DOUBLE_EQ(ReadVehicleFile(path).weight_N, 50e3);
 }
 
+TEST(VehicleReader, ByteOrderMarkAndCrLfLineEndsAreAccepted) {
+  std::string text = "\xEF\xBB\xBF";
+  for (const char c : std::string(kValid))
+    text += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  const VehicleParams v = ReadVehicleFile(WriteTemp("bom_crlf", text));
+  EXPECT_EQ(v.name, "minimal");
+  EXPECT_DOUBLE_EQ(v.axles[1].tire.rolling_resistance_hard, 0.015);
+}
+
 TEST(VehicleReader, AxlesMayAppearInAnyOrderInTheFile) {
   std::string text = kValid;
   const std::size_t a1 = text.find("[axle1]");
@@ -315,8 +324,11 @@ struct CliRun {
 };
 
 CliRun RunCli(const std::string& arguments) {
-  const std::string out = ::testing::TempDir() + "vehicle_cli_out.txt";
-  const std::string err = ::testing::TempDir() + "vehicle_cli_err.txt";
+  // One pair of files per test: ctest may run the tests in parallel.
+  const std::string base = ::testing::TempDir() + "vehicle_cli_" +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out = base + ".out";
+  const std::string err = base + ".err";
   const std::string command =
       std::string(TERRAMOB_CLI_PATH) + " vehicle " + arguments + " >" + out + " 2>" + err;
   const int status = std::system(command.c_str());

@@ -1,0 +1,90 @@
+// terramob doe: design-of-experiment points over terrain parameter and slope
+// ranges (SPEC P4), written as a points file for `terramob batch`.
+
+#include <boost/program_options.hpp>
+#include <cmath>
+#include <iostream>
+
+#include "command.hpp"
+#include "model_options.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/doe.hpp"
+#include "terramob/error.hpp"
+#include "terramob/points_writer.hpp"
+#include "terramob/ranges_reader.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+namespace {
+
+// A non-negative decimal integer (program_options would wrap "-1" into 2^64 - 1).
+std::uint64_t ParseUnsigned(const std::string& text, const char* option) {
+  const bool digits = !text.empty() && text.size() <= 19 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) ThrowInputError("", 0, option, text, "a non-negative integer below 10^19");
+  return std::stoull(text);
+}
+
+int RunDoe(int argc, char** argv) {
+  std::string design = "lhs", ranges_path, out_path, base_terrain, points_text, seed_text = "0";
+  double slope_pct = 0.0;
+  ModelOptionValues model;
+  po::options_description options("terramob doe options");
+  options.add_options()("help,h", "print this help")("design",
+                                                     po::value(&design)->default_value(design),
+                                                     "factorial, lhs (Latin hypercube) or sobol")(
+      "n", po::value(&points_text)->value_name("N"),
+      "points (lhs, sobol); factorial: omit it (N = product of the levels) or give that product")(
+      "ranges", po::value(&ranges_path)->required()->value_name("FILE"),
+      "ranges file: parameter,low,high[,levels][,scale]")(
+      "seed", po::value(&seed_text)->default_value(seed_text),
+      "lhs: std::mt19937_64 seed; sobol: points skipped from the sequence start")(
+      "base-terrain", po::value(&base_terrain)->value_name("ID"),
+      "terrain id in the database giving the values of the columns not varied")(
+      "slope-pct", po::value(&slope_pct)->default_value(slope_pct),
+      "slope [%] of every point when slope_pct is not varied")(
+      "terrain-db", po::value(&model.terrain_db)->value_name("DIR"),
+      "terrain database directory (default: the bundled terrain_db/)")(
+      "out", po::value(&out_path)->value_name("FILE"),
+      "points file to write (default: stdout); written whole or not at all");
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "usage: terramob doe --design factorial|lhs|sobol [--n N] --ranges FILE "
+                        "[--seed S] [--base-terrain ID] [--slope-pct S] [--out points.csv]\n\n"
+                        "Design points over terrain parameter and slope ranges (SPEC P4); the "
+                        "same options give the same file, byte for byte.",
+                        &vm)) {
+    return kExitOk;
+  }
+  DesignOptions design_options;
+  design_options.kind = ParseDesignKind(design, "--design");
+  design_options.points = vm.count("n") ? ParseUnsigned(points_text, "--n") : 0;
+  design_options.seed = ParseUnsigned(seed_text, "--seed");
+  if (vm.count("n") && design_options.points == 0) {
+    ThrowInputError("", 0, "--n", points_text, "a number of points >= 1");
+  }
+  if (!(std::fabs(slope_pct) < 1000.0)) {
+    ThrowInputError("", 0, "--slope-pct", std::to_string(slope_pct), "a slope in (-1000, 1000) %");
+  }
+  const std::vector<ParameterRange> ranges = ReadRangesFile(ranges_path);
+  DoeBase base = EmptyDoeBase(slope_pct);
+  if (!base_terrain.empty()) {
+    base = MakeDoeBase(LoadTerrainDatabase(model).Find(base_terrain), slope_pct);
+  }
+  AtomicOutput out(out_path);
+  const std::uint64_t count = WriteDoePoints(out.stream(), ranges, design_options, base);
+  out.Commit();
+  if (!out.IsStdout()) {
+    std::cerr << "terramob doe: " << count << " " << ToString(design_options.kind)
+              << " points written to " << out_path << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace terramob::cli
+
+TERRAMOB_REGISTER_COMMAND("doe",
+                          "design-of-experiment points over terrain and slope ranges (SPEC P4)",
+                          terramob::cli::RunDoe);

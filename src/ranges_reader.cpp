@@ -1,0 +1,165 @@
+#include "terramob/ranges_reader.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <map>
+
+#include "terramob/error.hpp"
+#include "terramob/number_format.hpp"
+#include "terramob/terrain_columns.hpp"
+#include "terramob/terrain_db_reader.hpp"
+
+namespace terramob {
+namespace {
+
+constexpr double kMaxAbsSlopePct = 1000.0;  // as `drawbar --slope-pct`: (-1000, 1000) %
+
+const std::vector<std::string>& RangesColumns() {
+  static const std::vector<std::string> columns = {"parameter", "low", "high", "levels", "scale"};
+  return columns;
+}
+
+std::string Location(const std::string& file, long line) {
+  return file + ":" + std::to_string(line) + ": ";
+}
+
+bool IsBlank(const std::string& text) {
+  return text.find_first_not_of(" \t\r") == std::string::npos;
+}
+
+std::string StripCarriageReturn(std::string text) {
+  if (!text.empty() && text.back() == '\r') text.pop_back();
+  return text;
+}
+
+// Column name -> field index; parameter, low and high required.
+std::map<std::string, std::size_t> ParseHeader(const std::string& text, const std::string& file,
+                                               long line) {
+  const std::vector<std::string> names = SplitCsvLine(text, file, line);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    bool known = false;
+    for (const std::string& column : RangesColumns()) known = known || column == names[k];
+    if (!known) {
+      throw InputError(Location(file, line) + "unknown column '" + names[k] +
+                       "': expected parameter, low, high and optionally levels, scale");
+    }
+    if (!index.emplace(names[k], k).second) {
+      throw InputError(Location(file, line) + "column '" + names[k] +
+                       "' appears twice: expected each column once");
+    }
+  }
+  for (const char* required : {"parameter", "low", "high"}) {
+    if (!index.count(required)) {
+      throw InputError(Location(file, line) + "missing column '" + required +
+                       "': expected the header parameter,low,high[,levels][,scale]");
+    }
+  }
+  return index;
+}
+
+double ParseBound(const std::string& text, const char* column, const std::string& file, long line) {
+  double value = 0.0;
+  if (!ParseNumber(text, &value)) ThrowInputError(file, line, column, text, "a finite number");
+  return value;
+}
+
+int ParseLevels(const std::string& text, const std::string& file, long line) {
+  if (text.empty()) return 0;
+  double value = 0.0;
+  if (!ParseNumber(text, &value) || value != std::floor(value) || value < 1.0 || value > 1e6) {
+    ThrowInputError(file, line, "levels", text, "an integer number of levels in [1, 1000000]");
+  }
+  return static_cast<int>(value);
+}
+
+RangeScale ParseScale(const std::string& text, const std::string& file, long line) {
+  if (text.empty() || text == "lin") return RangeScale::kLinear;
+  if (text == "log") return RangeScale::kLog;
+  ThrowInputError(file, line, "scale", text, "lin or log (empty: lin)");
+}
+
+std::string FieldOrEmpty(const std::vector<std::string>& fields,
+                         const std::map<std::string, std::size_t>& index, const char* column) {
+  const auto it = index.find(column);
+  return it == index.end() ? "" : fields[it->second];
+}
+
+void CheckRange(const ParameterRange& r) {
+  if (r.low > r.high) {
+    ThrowInputError(r.file, r.line, "high", FormatNumber(r.high),
+                    "a value >= low (" + FormatNumber(r.low) + ")");
+  }
+  if (r.scale == RangeScale::kLog && !(r.low > 0.0)) {
+    ThrowInputError(r.file, r.line, "low", FormatNumber(r.low), "a value > 0 for a log scale");
+  }
+  if (r.parameter == kSlopeColumn &&
+      !(std::fabs(r.low) < kMaxAbsSlopePct && std::fabs(r.high) < kMaxAbsSlopePct)) {
+    ThrowInputError(r.file, r.line, std::fabs(r.low) < kMaxAbsSlopePct ? "high" : "low",
+                    FormatNumber(std::fabs(r.low) < kMaxAbsSlopePct ? r.high : r.low),
+                    "a slope in (-1000, 1000) %");
+  }
+}
+
+ParameterRange ParseRow(const std::vector<std::string>& fields,
+                        const std::map<std::string, std::size_t>& index, const std::string& file,
+                        long line) {
+  ParameterRange range;
+  range.file = file;
+  range.line = line;
+  range.parameter = FieldOrEmpty(fields, index, "parameter");
+  if (!IsVariableParameter(range.parameter)) {
+    std::string known;
+    for (const std::string& name : TerrainNumericColumns()) known += name + ", ";
+    ThrowInputError(file, line, "parameter", range.parameter,
+                    "a numeric terrain column (" + known + "in file units) or slope_pct");
+  }
+  range.low = ParseBound(FieldOrEmpty(fields, index, "low"), "low", file, line);
+  range.high = ParseBound(FieldOrEmpty(fields, index, "high"), "high", file, line);
+  range.levels = ParseLevels(FieldOrEmpty(fields, index, "levels"), file, line);
+  range.scale = ParseScale(FieldOrEmpty(fields, index, "scale"), file, line);
+  CheckRange(range);
+  return range;
+}
+
+}  // namespace
+
+std::vector<ParameterRange> ReadRangesFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be opened: expected a readable ranges CSV file");
+  std::string text;
+  long line = 0;
+  std::map<std::string, std::size_t> index;
+  std::vector<ParameterRange> ranges;
+  std::map<std::string, long> seen;  // parameter -> line
+  while (std::getline(in, text)) {
+    ++line;
+    text = StripCarriageReturn(text);
+    if (IsBlank(text)) continue;
+    if (index.empty()) {
+      index = ParseHeader(text, path, line);
+      continue;
+    }
+    const std::vector<std::string> fields = SplitCsvLine(text, path, line);
+    if (fields.size() != index.size()) {
+      throw InputError(Location(path, line) + std::to_string(fields.size()) + " fields: expected " +
+                       std::to_string(index.size()) + ", one per header column");
+    }
+    ParameterRange range = ParseRow(fields, index, path, line);
+    const auto [it, inserted] = seen.emplace(range.parameter, line);
+    if (!inserted) {
+      ThrowInputError(path, line, "parameter", range.parameter,
+                      "each parameter once (already at line " + std::to_string(it->second) + ")");
+    }
+    ranges.push_back(std::move(range));
+  }
+  if (in.bad()) throw InputError(path + ": read error: expected a readable ranges CSV file");
+  if (ranges.empty()) {
+    throw InputError(path +
+                     ": no parameter: expected the header parameter,low,high[,levels]"
+                     "[,scale] and one line per varied parameter");
+  }
+  return ranges;
+}
+
+}  // namespace terramob

@@ -28,30 +28,30 @@ struct TerrainParams {
   std::string note;         ///< free text, optional
 
   // Pressure-sinkage (T1, T1', T5).
-  double n = 0.0;               ///< [-] sinkage exponent, > 0
-  std::optional<double> kc;     ///< [N/m^(n+1)] cohesive modulus (T1)
-  std::optional<double> kphi;   ///< [N/m^(n+2)] frictional modulus (T1)
-  std::optional<double> keq;    ///< [N/m^(n+2)] equivalent modulus (T1')
-  double n1 = 0.0;              ///< [-] slip-sinkage coefficient, n_eff = n + n1|i| (T5), >= 0
+  double n = 0.0;              ///< [-] sinkage exponent, > 0
+  std::optional<double> kc;    ///< [N/m^(n+1)] cohesive modulus (T1)
+  std::optional<double> kphi;  ///< [N/m^(n+2)] frictional modulus (T1)
+  std::optional<double> keq;   ///< [N/m^(n+2)] equivalent modulus (T1')
+  double n1 = 0.0;             ///< [-] slip-sinkage coefficient, n_eff = n + n1|i| (T5), >= 0
 
   // Repetitive loading (T2). Both empty: perfectly plastic unloading.
-  std::optional<double> k0;     ///< [N/m^3] unloading stiffness at zu = 0, >= 0
-  std::optional<double> Au;     ///< [N/m^4] unloading stiffness slope, >= 0
+  std::optional<double> k0;  ///< [N/m^3] unloading stiffness at zu = 0, >= 0
+  std::optional<double> Au;  ///< [N/m^4] unloading stiffness slope, >= 0
 
   // Soil-soil shear (T3).
-  std::optional<double> cohesion_Pa;           ///< [Pa] c, >= 0
-  std::optional<double> friction_angle_rad;    ///< [rad] phi in [0, 60 deg)
-  std::optional<double> shear_modulus_K_m;     ///< [m] K, > 0
+  std::optional<double> cohesion_Pa;         ///< [Pa] c, >= 0
+  std::optional<double> friction_angle_rad;  ///< [rad] phi in [0, 60 deg)
+  std::optional<double> shear_modulus_K_m;   ///< [m] K, > 0
 
   // Rubber-soil shear (T4). All three or none.
-  std::optional<double> adhesion_ca_Pa;            ///< [Pa] ca, >= 0
-  std::optional<double> rubber_friction_angle_rad; ///< [rad] phi_r in [0, 60 deg)
-  std::optional<double> rubber_shear_modulus_K_m;  ///< [m] K_r, > 0
+  std::optional<double> adhesion_ca_Pa;             ///< [Pa] ca, >= 0
+  std::optional<double> rubber_friction_angle_rad;  ///< [rad] phi_r in [0, 60 deg)
+  std::optional<double> rubber_shear_modulus_K_m;   ///< [m] K_r, > 0
 
   std::optional<double> unit_weight_N_per_m3;  ///< [N/m^3] gamma (T7), > 0; enables bulldozing
 
   // Hard surface (T6).
-  std::optional<double> mu;       ///< [-] tire-surface Coulomb friction, in (0, 2]
+  std::optional<double> mu;  ///< [-] tire-surface Coulomb friction, in (0, 2]
   /// [-] slip constant of the hard-surface thrust curve 1 - exp(-i/i0) (T6).
   /// Default 0.05: 95 % of mu at 15 % slip, where pneumatic tires on
   /// pavement reach their peak (Wong, Theory of Ground Vehicles, 4th ed.,
@@ -65,9 +65,7 @@ struct TerrainParams {
   double Modulus(double b_m) const;
   bool HasRepetitiveLoading() const { return k0.has_value() && Au.has_value(); }
   bool HasRubberShear() const { return rubber_friction_angle_rad.has_value(); }
-  bool HasSoilShear() const {
-    return cohesion_Pa && friction_angle_rad && shear_modulus_K_m;
-  }
+  bool HasSoilShear() const { return cohesion_Pa && friction_angle_rad && shear_modulus_K_m; }
   /// Soil-soil shear law. Throws InputError naming the missing value.
   ShearLaw SoilShear() const;
   /// Rubber-soil shear law. Pre: HasRubberShear().

@@ -1,0 +1,117 @@
+// terramob batch: every point of a points file through the vehicle model
+// (SPEC P4), multithreaded, streaming, order-stable and resumable.
+
+#include <unistd.h>
+
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "model_options.hpp"
+#include "terramob/batch.hpp"
+#include "terramob/error.hpp"
+#include "terramob/vehicle_reader.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+namespace {
+
+constexpr double kProgressIntervalS = 0.25;  // redraw the bar at most 4 times a second
+constexpr int kBarWidth = 30;
+
+std::string FormatDuration(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return text;
+}
+
+// A progress bar with rate and ETA on stderr, redrawn in place.
+class ProgressBar {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  void Update(std::uint64_t done, std::uint64_t total) {
+    const Clock::time_point now = Clock::now();
+    if (!started_) {
+      started_ = true;
+      start_ = now;
+      first_done_ = done;
+    }
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (done < total && elapsed - last_draw_ < kProgressIntervalS) return;
+    last_draw_ = elapsed;
+    const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+    const double rate = elapsed > 0 ? static_cast<double>(done - first_done_) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+    const int filled = static_cast<int>(fraction * kBarWidth);
+    std::fprintf(stderr, "\r[%s%s] %5.1f%% %llu/%llu  %.0f rows/s  ETA %s ",
+                 std::string(static_cast<std::size_t>(filled), '#').c_str(),
+                 std::string(static_cast<std::size_t>(kBarWidth - filled), '.').c_str(),
+                 100.0 * fraction, static_cast<unsigned long long>(done),
+                 static_cast<unsigned long long>(total), rate, FormatDuration(eta).c_str());
+    if (done >= total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  bool started_ = false;
+  Clock::time_point start_;
+  std::uint64_t first_done_ = 0;
+  double last_draw_ = -1.0;
+};
+
+int RunBatchCommand(int argc, char** argv) {
+  std::string vehicle_path, points_path, out_path;
+  BatchOptions batch;
+  ModelOptionValues model;
+  po::options_description options("terramob batch options");
+  options.add_options()("help,h", "print this help")(
+      "vehicle", po::value(&vehicle_path)->required()->value_name("FILE"), "vehicle file (.ini)")(
+      "points", po::value(&points_path)->required()->value_name("FILE"),
+      "points file: point_id, slope_pct and terrain columns (e.g. from terramob doe)")(
+      "out", po::value(&out_path)->required()->value_name("FILE"),
+      "output CSV; rows go to FILE.partial, renamed to FILE at the end")(
+      "threads", po::value(&batch.threads)->default_value(0)->value_name("N"),
+      "worker threads (0: one per hardware thread)")(
+      "resume", po::bool_switch(&batch.resume),
+      "continue FILE.partial of an interrupted run (same points file and options)");
+  AddModelOptions(&options, &model, true);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "usage: terramob batch --vehicle FILE --points FILE --out FILE "
+                        "[--threads N] [--resume]\n\n"
+                        "Evaluates every point (terrain + slope): level-ground DP/W at 20 % and "
+                        "90 % slip, gradeability (rule and equilibrium), Go/NoGo at the point's "
+                        "slope. Output in input order whatever the thread count; a progress bar "
+                        "on stderr when it is a terminal.",
+                        &vm)) {
+    return kExitOk;
+  }
+  if (batch.threads < 0) {
+    ThrowInputError("", 0, "--threads", std::to_string(batch.threads), "a thread count >= 0");
+  }
+  const VehicleParams vehicle = ReadVehicleFile(ResolveVehicleFile(vehicle_path));
+  ProgressBar bar;
+  if (::isatty(STDERR_FILENO)) {
+    batch.progress = [&bar](std::uint64_t done, std::uint64_t total) { bar.Update(done, total); };
+  }
+  const BatchSummary summary =
+      RunBatch(vehicle, MakeVehicleOptions(model), points_path, out_path, batch);
+  if (::isatty(STDERR_FILENO)) {
+    std::cerr << "terramob batch: " << summary.rows << " rows in " << out_path;
+    if (summary.resumed_rows) std::cerr << " (" << summary.resumed_rows << " resumed)";
+    std::cerr << ", " << summary.not_ok_rows << " computed rows with a status other than ok\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace terramob::cli
+
+TERRAMOB_REGISTER_COMMAND("batch",
+                          "evaluate every point of a points file: DP/W, grades, Go/NoGo (SPEC P4)",
+                          terramob::cli::RunBatchCommand);

@@ -1,0 +1,177 @@
+// terramob fit: terrain parameters from bevameter data (SPEC P5). Parses
+// options, reads the data file, calls the fit and writes the results; the
+// fitting itself is in the library (fit_*.hpp).
+
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <string>
+
+#include "command.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/bevameter_reader.hpp"
+#include "terramob/error.hpp"
+#include "terramob/fit_pressure_sinkage.hpp"
+#include "terramob/fit_repetitive.hpp"
+#include "terramob/fit_report.hpp"
+#include "terramob/fit_shear.hpp"
+
+namespace terramob::cli {
+namespace {
+
+namespace po = boost::program_options;
+
+struct FitCommandOptions {
+  std::string kind;
+  std::string data;
+  std::string form = "auto";
+  bool form_given = false;
+  bool rubber = false;
+  FitRowText text;
+  std::string out;
+  MinimizerOptions minimizer;
+};
+
+const char kUsage[] =
+    "usage: terramob fit KIND --data FILE [options]\n\n"
+    "Fits terrain parameters to bevameter data (SPEC P5) with NLopt and reports\n"
+    "R^2, RMSD [kPa], the number of points and the status (converged,\n"
+    "not-converged, failed). See docs/FITTING.md.\n\n"
+    "KIND and the columns of FILE (CSV with a header; '#' lines ignored):\n"
+    "  pressure-sinkage  plate_width_m | plate_radius_m, sinkage_m, pressure_kPa\n"
+    "                    -> n, kc, kphi (T1, 2+ plate sizes) or n, keq (T1')\n"
+    "  shear             normal_pressure_kPa, shear_displacement_m, shear_stress_kPa\n"
+    "                    -> c, phi, K (T3; --rubber: ca, phi_r, K_r)\n"
+    "  repetitive        cycle, sinkage_m, pressure_kPa\n"
+    "                    -> k0, Au (T2; zu, pu = each cycle's deepest row)\n\n"
+    "Prints a summary and the row to append to a terrain_db/ file; --out\n"
+    "writes that row plus r2, rmsd_kPa, points, status as a CSV report.\n\n"
+    "options";
+
+std::string Stem(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+std::string BaseName(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+/// Parses argv; returns false when --help was printed.
+bool ParseOptions(int argc, char** argv, FitCommandOptions* o) {
+  po::options_description visible(kUsage);
+  visible.add_options()("help,h", "print this help")("data", po::value(&o->data)->required(),
+                                                     "bevameter CSV file")(
+      "form", po::value(&o->form)->default_value("auto"),
+      "pressure-sinkage: auto (Bekker from 2+ plate sizes, keq for one plate or a negative "
+      "modulus), bekker, keq")("rubber", po::bool_switch(&o->rubber),
+                               "shear: name the result ca, phi_r, K_r (rubber-soil, T4)")(
+      "id", po::value(&o->text.id), "terrain id of the row (default: the data file's stem)")(
+      "description", po::value(&o->text.description)->default_value(""), "description of the row")(
+      "source", po::value(&o->text.source), "source of the row (default: 'bevameter data FILE')")(
+      "out", po::value(&o->out), "write the row with r2, rmsd_kPa, points, status to this CSV")(
+      "max-evaluations", po::value(&o->minimizer.max_evaluations)->default_value(4000),
+      "NLopt evaluation budget of each local run (reaching it: not-converged)");
+  po::options_description hidden;
+  hidden.add_options()("kind", po::value(&o->kind));
+  po::options_description all;
+  all.add(visible).add(hidden);
+  po::positional_options_description positional;
+  positional.add("kind", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << visible << "\n";
+    return false;
+  }
+  po::notify(vm);
+  o->form_given = !vm["form"].defaulted();
+  if (o->text.id.empty()) o->text.id = Stem(o->data);
+  if (!vm.count("source")) o->text.source = "bevameter data " + BaseName(o->data);
+  return true;
+}
+
+void CheckKindOptions(const FitCommandOptions& o) {
+  if (o.kind != "pressure-sinkage" && o.kind != "shear" && o.kind != "repetitive") {
+    ThrowInputError("", 0, "KIND", o.kind, "one of pressure-sinkage, shear, repetitive");
+  }
+  if (o.form_given && o.kind != "pressure-sinkage") {
+    ThrowInputError("", 0, "--form", o.form,
+                    "no --form for fit " + o.kind + " (it applies to fit pressure-sinkage)");
+  }
+  if (o.rubber && o.kind != "shear") {
+    ThrowInputError("", 0, "--rubber", "on",
+                    "no --rubber for fit " + o.kind + " (it applies to fit shear)");
+  }
+}
+
+void Print(const FitCommandOptions& o, const std::string& summary, const CsvRecord& row,
+           bool usable, const std::string& why_not) {
+  std::cout << "terramob fit " << o.kind << ": " << o.data << "\n" << summary;
+  if (!usable) {
+    std::cout << "# no row to append: " << why_not << "\n";
+    return;
+  }
+  std::cout << "# terrain_db columns:\n"
+            << JoinCsv(row.columns) << "\n# row to append:\n"
+            << JoinCsv(row.values) << "\n";
+}
+
+void WriteReport(const std::string& path, const CsvRecord& report) {
+  if (path.empty()) return;
+  AtomicOutput out(path);
+  WriteCsvRecord(out.stream(), report);
+  out.Commit();
+  if (!out.IsStdout()) std::cout << "# report written to " << path << "\n";
+}
+
+void RunPressureSinkage(const FitCommandOptions& o) {
+  PressureSinkageFitOptions options;
+  options.form = ParsePressureSinkageFormChoice(o.form);
+  options.minimizer = o.minimizer;
+  const PressureSinkageFit fit = FitPressureSinkage(ReadPressureSinkageData(o.data), options);
+  const CsvRecord row = TerrainDbRecord(fit, o.text);
+  const CsvRecord report = FitReportRecord(fit, o.text);
+  Print(o, DescribeFit(fit), row, IsTerrainDbUsable(fit),
+        "the Bekker fit has a negative modulus (" + fit.reason + ")");
+  WriteReport(o.out, report);
+}
+
+void RunShear(const FitCommandOptions& o) {
+  ShearFitOptions options;
+  options.minimizer = o.minimizer;
+  const ShearFit fit = FitShear(ReadShearData(o.data), options);
+  const CsvRecord row = TerrainDbRecord(fit, o.rubber, o.text);
+  const CsvRecord report = FitReportRecord(fit, o.rubber, o.text);
+  Print(o, DescribeFit(fit, o.rubber), row, true, "");
+  WriteReport(o.out, report);
+}
+
+void RunRepetitive(const FitCommandOptions& o) {
+  RepetitiveFitOptions options;
+  options.minimizer = o.minimizer;
+  const RepetitiveFit fit = FitRepetitiveLoading(ReadRepetitiveData(o.data), options);
+  const CsvRecord row = TerrainDbRecord(fit, o.text);
+  const CsvRecord report = FitReportRecord(fit, o.text);
+  Print(o, DescribeFit(fit), row, true, "");
+  WriteReport(o.out, report);
+}
+
+int RunFit(int argc, char** argv) {
+  FitCommandOptions o;
+  if (!ParseOptions(argc, argv, &o)) return kExitOk;
+  CheckKindOptions(o);
+  Validate(o.minimizer);
+  if (o.kind == "pressure-sinkage") RunPressureSinkage(o);
+  if (o.kind == "shear") RunShear(o);
+  if (o.kind == "repetitive") RunRepetitive(o);
+  return kExitOk;
+}
+
+}  // namespace
+
+TERRAMOB_REGISTER_COMMAND("fit", "terrain parameters from bevameter data (NLopt, SPEC P5)", RunFit);
+
+}  // namespace terramob::cli

@@ -10,10 +10,10 @@ namespace terramob::cli {
 
 /// Exit codes of every command (documented in README and --help).
 enum ExitCode : int {
-  kExitOk = 0,         ///< success
-  kExitInternal = 1,   ///< unexpected internal error (a bug: please report)
-  kExitBadInput = 2,   ///< bad command line or bad input file
-  kExitOutput = 3,     ///< an output file could not be written
+  kExitOk = 0,        ///< success
+  kExitInternal = 1,  ///< unexpected internal error (a bug: please report)
+  kExitBadInput = 2,  ///< bad command line or bad input file
+  kExitOutput = 3,    ///< an output file could not be written
 };
 
 /// Runs a command with argv[0] = command name. Returns an ExitCode; throws
@@ -35,6 +35,6 @@ const std::vector<Command>& Commands();
 #define TERRAMOB_CONCAT(a, b) TERRAMOB_CONCAT_INNER(a, b)
 /// Registers `function` (any expression naming a CommandFunction) at static
 /// initialisation.
-#define TERRAMOB_REGISTER_COMMAND(name, summary, function)                      \
+#define TERRAMOB_REGISTER_COMMAND(name, summary, function)                       \
   static const bool TERRAMOB_CONCAT(terramob_registered_command_, __COUNTER__) = \
       ::terramob::cli::RegisterCommand({name, summary, function})

@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
       std::cerr << "terramob " << name << ": error: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const boost::program_options::error& e) {
-      std::cerr << "terramob " << name << ": error: " << e.what()
-                << " (see terramob " << name << " --help)\n";
+      std::cerr << "terramob " << name << ": error: " << e.what() << " (see terramob " << name
+                << " --help)\n";
       return kExitBadInput;
     } catch (const terramob::OutputError& e) {
       std::cerr << "terramob " << name << ": output error: " << e.what() << "\n";

@@ -14,7 +14,8 @@ AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
   }
   temp_path_ = path + ".tmp." + std::to_string(::getpid());
   file_.open(temp_path_, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!file_) throw OutputError("cannot open '" + temp_path_ + "' for writing (output '" + path + "')");
+  if (!file_)
+    throw OutputError("cannot open '" + temp_path_ + "' for writing (output '" + path + "')");
 }
 
 AtomicOutput::~AtomicOutput() {

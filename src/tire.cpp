@@ -13,7 +13,8 @@ void Require(bool ok, const TireParams& tire, const char* key, double value, con
   std::ostringstream v;
   v.precision(10);
   v << value;
-  throw InputError("tire '" + tire.name + "': " + DescribeInputError("", 0, key, v.str(), expected));
+  throw InputError("tire '" + tire.name +
+                   "': " + DescribeInputError("", 0, key, v.str(), expected));
 }
 
 }  // namespace
@@ -29,8 +30,8 @@ void Validate(const TireParams& t) {
   Require(std::isfinite(t.ground_pressure_Pa) && t.ground_pressure_Pa > 0.0, t,
           "ground_pressure_kPa", t.ground_pressure_Pa * 1e-3, "> 0");
   Require(t.lug_ratio >= 0.0 && t.lug_ratio <= 1.0, t, "lug_ratio", t.lug_ratio, "in [0, 1]");
-  Require(std::isfinite(t.lug_height_m) && t.lug_height_m >= 0.0, t, "lug_height_m",
-          t.lug_height_m, ">= 0");
+  Require(std::isfinite(t.lug_height_m) && t.lug_height_m >= 0.0, t, "lug_height_m", t.lug_height_m,
+          ">= 0");
   Require(std::isfinite(t.rolling_resistance_hard) && t.rolling_resistance_hard >= 0.0 &&
               t.rolling_resistance_hard < 1.0,
           t, "rolling_resistance_hard", t.rolling_resistance_hard, "in [0, 1)");

@@ -30,8 +30,8 @@ void Validate(const VehicleParams& v) {
   }
   Require(std::isfinite(v.weight_N) && v.weight_N > 0.0, body, "weight_kN", v.weight_N * 1e-3,
           "> 0");
-  Require(std::isfinite(v.cg_height_m) && v.cg_height_m >= 0.0, body, "cg_height_m",
-          v.cg_height_m, ">= 0");
+  Require(std::isfinite(v.cg_height_m) && v.cg_height_m >= 0.0, body, "cg_height_m", v.cg_height_m,
+          ">= 0");
   Require(std::isfinite(v.hitch_height_m) && v.hitch_height_m >= 0.0, body, "hitch_height_m",
           v.hitch_height_m, ">= 0");
   Require(std::isfinite(v.hitch_x_m), body, "hitch_x_m", v.hitch_x_m, "a finite value");
@@ -56,7 +56,8 @@ void Validate(const VehicleParams& v) {
     any_driven = any_driven || a.driven;
   }
   if (!any_driven) {
-    throw InputError("vehicle '" + v.name + "': no driven axle: expected driven = true on at least one axle");
+    throw InputError("vehicle '" + v.name +
+                     "': no driven axle: expected driven = true on at least one axle");
   }
   Require(v.cg_x_m >= 0.0 && v.cg_x_m <= v.Wheelbase(), body, "cg_x_m", v.cg_x_m,
           "a CG position within the wheelbase [0, " + Format(v.Wheelbase()) + "] m");

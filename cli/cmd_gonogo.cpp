@@ -1,0 +1,222 @@
+// terramob gonogo: slope Go/NoGo of a vehicle per terrain unit (SPEC P3), the
+// NWVPM rule and the slope equilibrium side by side, one output row per unit.
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "model_options.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/error.hpp"
+#include "terramob/go_nogo.hpp"
+#include "terramob/number_format.hpp"
+#include "terramob/terrain_db_reader.hpp"
+#include "terramob/units_reader.hpp"
+#include "terramob/vehicle_reader.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+namespace {
+
+constexpr const char* kGoNoGoCsvHeader =
+    "unit_id,terrain_id,slope_pct,dp_coeff_level,dp_coeff_slope_rule,go_rule,"
+    "dp_coeff_slope_equilibrium,go_equilibrium,margin,reason,status";
+// Units read, evaluated and written per batch: memory stays constant for any
+// file length, and a batch is large enough to keep all threads busy.
+constexpr std::size_t kUnitsPerBatch = 4096;
+// Distinct model notes printed on stderr before "... more".
+constexpr std::size_t kMaxNotesPrinted = 20;
+
+const char* Verdict(bool go) { return go ? "GO" : "NOGO"; }
+
+// Counts for the summary on stderr.
+struct Summary {
+  long units = 0, go_rule = 0, go_equilibrium = 0, inline_terrains = 0;
+  std::map<std::string, long> nogo_reasons;
+  bool has_area = false;
+  double area_km2 = 0.0, area_go_rule_km2 = 0.0, area_go_equilibrium_km2 = 0.0;
+
+  void Add(const TerrainUnit& unit, const GoNoGoResult& r) {
+    ++units;
+    go_rule += r.go_rule;
+    go_equilibrium += r.go_equilibrium;
+    inline_terrains += unit.is_inline();
+    if (*r.reason) ++nogo_reasons[r.reason];
+    if (unit.area_km2) {
+      area_km2 += *unit.area_km2;
+      if (r.go_rule) area_go_rule_km2 += *unit.area_km2;
+      if (r.go_equilibrium) area_go_equilibrium_km2 += *unit.area_km2;
+    }
+  }
+
+  void Print(std::ostream& err, std::size_t database_terrains) const {
+    err << "gonogo: " << units << " units read (" << database_terrains << " database terrains, "
+        << inline_terrains << " inline)\n"
+        << "gonogo: rule: " << go_rule << " GO, " << units - go_rule
+        << " NOGO; equilibrium: " << go_equilibrium << " GO, " << units - go_equilibrium
+        << " NOGO\n";
+    if (!nogo_reasons.empty()) {
+      err << "gonogo: NOGO reasons (first NOGO verdict of a unit):";
+      for (const auto& [reason, count] : nogo_reasons) err << " " << reason << " " << count;
+      err << "\n";
+    }
+    if (has_area) {
+      err << "gonogo: area [km^2]: " << FormatSignificant(area_km2, 6) << " in all, GO rule "
+          << FormatSignificant(area_go_rule_km2, 6) << ", GO equilibrium "
+          << FormatSignificant(area_go_equilibrium_km2, 6) << "\n";
+    }
+  }
+};
+
+// Distinct notes of the models built, in order of first appearance.
+class Notes {
+ public:
+  void Add(const std::vector<std::string>& notes) {
+    for (const std::string& note : notes) {
+      if (seen_.insert(note).second) ordered_.push_back(note);
+    }
+  }
+  void Print() const {
+    const std::size_t shown = std::min(ordered_.size(), kMaxNotesPrinted);
+    PrintNotes(
+        std::vector<std::string>(ordered_.begin(), ordered_.begin() + static_cast<long>(shown)));
+    if (ordered_.size() > shown) {
+      std::cerr << "note: ... and " << ordered_.size() - shown << " more distinct notes\n";
+    }
+  }
+
+ private:
+  std::set<std::string> seen_;
+  std::vector<std::string> ordered_;
+};
+
+// VehicleModels by terrain: one per database terrain (kept for the run), one
+// per inline unit (kept for its batch).
+class ModelCache {
+ public:
+  ModelCache(const VehicleParams& vehicle, const VehicleOptions& options, const std::string& path)
+      : vehicle_(vehicle), options_(options), path_(path) {}
+
+  const VehicleModel* For(const TerrainUnit& unit) {
+    if (unit.is_inline()) {
+      batch_models_.push_back(Build(unit));
+      return batch_models_.back().get();
+    }
+    std::unique_ptr<VehicleModel>& model = database_models_[unit.terrain_id];
+    if (!model) model = Build(unit);
+    return model.get();
+  }
+  void EndBatch() { batch_models_.clear(); }
+  std::size_t database_terrains() const { return database_models_.size(); }
+  const Notes& notes() const { return notes_; }
+
+ private:
+  // A terrain lacking a value the wheel needs (e.g. K_cm) is named with the
+  // unit's line.
+  std::unique_ptr<VehicleModel> Build(const TerrainUnit& unit) {
+    try {
+      auto model = std::make_unique<VehicleModel>(vehicle_, unit.terrain(), options_);
+      notes_.Add(model->notes());
+      return model;
+    } catch (const InputError& e) {
+      throw InputError(path_ + ":" + std::to_string(unit.line) + ": unit '" + unit.unit_id +
+                       "': " + e.what());
+    }
+  }
+
+  const VehicleParams& vehicle_;
+  const VehicleOptions& options_;
+  std::string path_;
+  std::map<std::string, std::unique_ptr<VehicleModel>> database_models_;
+  std::vector<std::unique_ptr<VehicleModel>> batch_models_;
+  Notes notes_;
+};
+
+void WriteRow(std::ostream& out, const TerrainUnit& unit, const GoNoGoResult& r) {
+  out << QuoteCsvField(unit.unit_id) << ',' << QuoteCsvField(unit.terrain_id) << ','
+      << FormatNumber(unit.slope_pct) << ',' << FormatNumber(r.dp_coeff_level) << ','
+      << FormatNumber(r.dp_coeff_slope_rule) << ',' << Verdict(r.go_rule) << ','
+      << FormatNumber(r.dp_coeff_slope_equilibrium) << ',' << Verdict(r.go_equilibrium) << ','
+      << FormatNumber(r.margin) << ',' << r.reason << ',' << ToString(r.status) << '\n';
+}
+
+int RunGoNoGo(int argc, char** argv) {
+  std::string vehicle_path, units_path, out_path;
+  double slip = kGoNoGoSlip;
+  int threads = 0;
+  ModelOptionValues model;
+  po::options_description options("terramob gonogo options");
+  options.add_options()("help,h", "print this help")(
+      "vehicle", po::value(&vehicle_path)->required()->value_name("FILE"),
+      "vehicle file (.ini) or bundled vehicle name")(
+      "units", po::value(&units_path)->required()->value_name("FILE"),
+      "terrain units CSV (docs/FORMATS.md, \"Terrain units file\")")(
+      "out", po::value(&out_path)->value_name("FILE"),
+      "write here (default: stdout); written whole or not at all")(
+      "slip", po::value(&slip)->default_value(slip), "slip limit in (0, 1] (NWVPM: 0.9)")(
+      "threads", po::value(&threads)->default_value(threads)->value_name("N"),
+      "worker threads; 0 = one per core");
+  AddModelOptions(&options, &model, true);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "usage: terramob gonogo --vehicle FILE --units FILE [--out FILE] "
+                        "[--slip 0.9] [--threads N]\n\n"
+                        "Slope Go/NoGo per terrain unit (SPEC P3): the NWVPM rule "
+                        "(DP/W)_level - slope/100 and the\nvehicle equilibrium (V3) on the "
+                        "slope, at the slip limit. One row per unit, in input order:\n" +
+                            std::string(kGoNoGoCsvHeader),
+                        &vm)) {
+    return kExitOk;
+  }
+  if (!(slip > 0.0 && slip <= 1.0)) {
+    ThrowInputError("", 0, "--slip", FormatNumber(slip), "a slip limit in (0, 1]");
+  }
+  if (threads < 0) {
+    ThrowInputError("", 0, "--threads", std::to_string(threads), "0 (one per core) or more");
+  }
+  const VehicleParams vehicle = ReadVehicleFile(ResolveVehicleFile(vehicle_path));
+  const TerrainDatabase db = LoadTerrainDatabase(model);
+  const VehicleOptions vehicle_options = MakeVehicleOptions(model);
+  UnitsReader reader(units_path, db);
+  ModelCache models(vehicle, vehicle_options, units_path);
+  Summary summary;
+  summary.has_area = reader.has_area();
+
+  AtomicOutput out(out_path);
+  out.stream() << kGoNoGoCsvHeader << '\n';
+  std::vector<TerrainUnit> units(kUnitsPerBatch);
+  std::vector<GoNoGoCase> cases(kUnitsPerBatch);
+  std::vector<GoNoGoResult> results(kUnitsPerBatch);
+  for (bool more = true; more;) {
+    std::size_t n = 0;
+    while (n < kUnitsPerBatch && reader.Next(&units[n])) {
+      cases[n] = {models.For(units[n]), units[n].slope_pct};
+      ++n;
+    }
+    more = n == kUnitsPerBatch;
+    EvaluateGoNoGoBatch(cases.data(), n, slip, threads, results.data());
+    for (std::size_t k = 0; k < n; ++k) {
+      WriteRow(out.stream(), units[k], results[k]);
+      summary.Add(units[k], results[k]);
+    }
+    models.EndBatch();
+  }
+  out.Commit();
+  models.notes().Print();
+  summary.Print(std::cerr, models.database_terrains());
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace terramob::cli
+
+TERRAMOB_REGISTER_COMMAND("gonogo",
+                          "slope Go/NoGo per terrain unit: NWVPM rule and equilibrium (SPEC P3)",
+                          terramob::cli::RunGoNoGo);

@@ -1,0 +1,111 @@
+// terramob grade: gradeability of a vehicle on a terrain (SPEC P2), the NWVPM
+// rule and the slope equilibrium side by side, at one or more slip limits.
+
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "command.hpp"
+#include "model_options.hpp"
+#include "terramob/atomic_output.hpp"
+#include "terramob/error.hpp"
+#include "terramob/gradeability.hpp"
+#include "terramob/number_format.hpp"
+#include "terramob/slip_list.hpp"
+#include "terramob/vehicle_reader.hpp"
+
+namespace po = boost::program_options;
+
+namespace terramob::cli {
+namespace {
+
+constexpr const char* kGradeCsvHeader =
+    "slip_limit,grade_rule_pct,grade_rule_deg,grade_equilibrium_pct,grade_equilibrium_deg,status";
+
+void WriteGradeCsv(std::ostream& out, const std::vector<GradeabilityResult>& rows) {
+  out << kGradeCsvHeader << "\n";
+  for (const GradeabilityResult& g : rows) {
+    out << FormatNumber(g.slip_limit) << ',' << FormatNumber(g.grade_rule_pct) << ','
+        << FormatNumber(g.grade_rule_deg) << ',' << FormatNumber(g.grade_equilibrium_pct) << ','
+        << FormatNumber(g.grade_equilibrium_deg) << ',' << ToString(g.status) << "\n";
+  }
+}
+
+void WriteGradeTable(std::ostream& out, const std::vector<GradeabilityResult>& rows) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%10s | %-21s | %s\n", "", "(a) NWVPM rule",
+                "(b) slope equilibrium");
+  out << line;
+  std::snprintf(line, sizeof line, "%10s | %10s %10s | %10s %10s %6s | %-17s %s\n", "slip_limit",
+                "grade_%", "grade_deg", "grade_%", "grade_deg", "solves", "limited_by", "status");
+  out << line;
+  for (const GradeabilityResult& g : rows) {
+    std::snprintf(line, sizeof line, "%10.3f | %10.2f %10.2f | %10.2f %10.2f %6d | %-17s %s\n",
+                  g.slip_limit, g.grade_rule_pct, g.grade_rule_deg, g.grade_equilibrium_pct,
+                  g.grade_equilibrium_deg, g.solves, g.reason.c_str(), ToString(g.status));
+    out << line;
+  }
+}
+
+int RunGrade(int argc, char** argv) {
+  std::string vehicle_path, terrain_id, slip_spec = "0.2,0.9", format = "table", out_path;
+  ModelOptionValues model;
+  po::options_description options("terramob grade options");
+  options.add_options()("help,h", "print this help")(
+      "vehicle", po::value(&vehicle_path)->required()->value_name("FILE"),
+      "vehicle file (.ini) or bundled vehicle name")(
+      "terrain", po::value(&terrain_id)->required()->value_name("ID"),
+      "terrain id in the database")(
+      "slip-limit", po::value(&slip_spec)->default_value(slip_spec)->value_name("LIST"),
+      "slip limits in (0, 1]: a list 0.2,0.9 or a range from:to:step")(
+      "format", po::value(&format)->default_value(format), "table or csv")(
+      "out", po::value(&out_path)->value_name("FILE"),
+      "write here (default: stdout); written whole or not at all");
+  AddModelOptions(&options, &model, true);
+  po::variables_map vm;
+  if (!ParseCommandLine(argc, argv, options,
+                        "usage: terramob grade --vehicle FILE --terrain ID [--slip-limit 0.2,0.9] "
+                        "[--format table|csv] [--out FILE]\n\n"
+                        "Gradeability (SPEC P2): (a) the NWVPM rule, 100 DP/W on level ground at "
+                        "the slip limit;\n(b) the steepest slope where the vehicle equilibrium "
+                        "(V3) with DP = 0 exists at a slip\n<= the limit, load transfer and "
+                        "sinkage recomputed on the slope. CSV columns:\n" +
+                            std::string(kGradeCsvHeader),
+                        &vm)) {
+    return kExitOk;
+  }
+  if (format != "csv" && format != "table") {
+    ThrowInputError("", 0, "--format", format, "csv or table");
+  }
+  const std::vector<double> limits = ParseSlipSpec(slip_spec, "--slip-limit");
+  for (double limit : limits) {
+    if (!(limit > 0.0 && limit <= 1.0)) {
+      ThrowInputError("", 0, "--slip-limit", FormatNumber(limit), "slip limits in (0, 1]");
+    }
+  }
+  const VehicleParams vehicle = ReadVehicleFile(ResolveVehicleFile(vehicle_path));
+  const TerrainDatabase db = LoadTerrainDatabase(model);
+  const VehicleModel vehicle_model(vehicle, db.Find(terrain_id), MakeVehicleOptions(model));
+  std::vector<GradeabilityResult> rows;
+  for (double limit : limits) rows.push_back(ComputeGradeability(vehicle_model, limit));
+  PrintNotes(vehicle_model.notes());
+  AtomicOutput out(out_path);
+  if (format == "table") {
+    out.stream() << "# " << vehicle.name << " on " << terrain_id << ", multi-pass "
+                 << (model.no_multipass ? "off" : "on") << "\n";
+    WriteGradeTable(out.stream(), rows);
+  } else {
+    WriteGradeCsv(out.stream(), rows);
+  }
+  out.Commit();
+  return kExitOk;
+}
+
+}  // namespace
+}  // namespace terramob::cli
+
+TERRAMOB_REGISTER_COMMAND("grade",
+                          "gradeability: NWVPM rule and slope equilibrium side by side (SPEC P2)",
+                          terramob::cli::RunGrade);

@@ -224,6 +224,41 @@ void SolveBracket(SlopeSearch& search, const Bracket& bracket, GradeabilityResul
   }
 }
 
+// (b): the bracketed root in slope of D (header), from the level state.
+void SearchEquilibriumGrade(const VehicleModel& model, const VehicleState& level,
+                            GradeabilityResult* out) {
+  SlipChoice choice = ChooseSlips(model, level.slip, level, &out->solves);
+  const double d_best = BestLevelCoeff(choice);
+  SlopeSearch search(model, std::move(choice.slips), std::move(choice.level), &out->solves);
+  search.Seed(0.0, d_best);
+  out->reason = "traction";
+  if (std::fabs(d_best) <= kGradeDrawbarTol) {
+    SetEquilibriumGrade(0.0, out);
+    return;
+  }
+  const Bracket bracket = FindBracket(search, d_best);
+  switch (bracket.kind) {
+    case Bracket::kRoot:
+      SetEquilibriumGrade(bracket.lo, out);
+      break;
+    case Bracket::kBound:
+      SetEquilibriumGrade(bracket.lo, out);
+      out->reason = "slope-bound";
+      break;
+    case Bracket::kNoMobile:
+      out->status = search.failure_status();
+      out->reason = ToString(out->status);
+      break;
+    case Bracket::kExhausted:
+      out->status = VehicleStatus::kNotConverged;
+      out->reason = ToString(out->status);
+      break;
+    case Bracket::kBracketed:
+      SolveBracket(search, bracket, out);
+      break;
+  }
+}
+
 }  // namespace
 
 VehicleState SolveWithoutHitchLiftOff(const VehicleModel& model, double slip, double slope_rad,
@@ -243,50 +278,32 @@ GradeabilityResult ComputeGradeability(const VehicleModel& model, double slip_li
   if (!(slip_limit > 0.0 && slip_limit <= 1.0)) {
     ThrowInputError("", 0, "slip_limit", FormatNumber(slip_limit), "a slip in (0, 1]");
   }
+  int solves = 0;
+  const VehicleState level = SolveForGrade(model, slip_limit, 0.0, 0.0, nullptr, &solves);
+  GradeabilityResult out = ComputeGradeability(model, level);
+  out.solves += solves;
+  return out;
+}
+
+GradeabilityResult ComputeGradeability(const VehicleModel& model, const VehicleState& level) {
+  if (!(level.slip > 0.0 && level.slip <= 1.0) || level.slope_rad != 0.0) {
+    ThrowInputError(
+        "", 0, "level state",
+        "slip " + FormatNumber(level.slip) + ", slope " + FormatNumber(level.slope_rad) + " rad",
+        "a level-ground state (slope 0) at a slip limit in (0, 1]");
+  }
   GradeabilityResult out;
-  out.slip_limit = slip_limit;
-  const VehicleState level = SolveForGrade(model, slip_limit, 0.0, 0.0, nullptr, &out.solves);
+  out.slip_limit = level.slip;
   if (level.status != VehicleStatus::kOk) {
     out.status = level.status;
     out.reason = ToString(level.status);
     return out;
   }
-  // (a) the NWVPM rule.
+  // (a) the NWVPM rule; (b) the equilibrium on the slope.
   const double d_level = level.DrawbarCoeff();
   out.grade_rule_pct = 100.0 * d_level;
   out.grade_rule_deg = std::atan(d_level) * kRadToDeg;
-
-  // (b) the equilibrium on the slope.
-  SlipChoice choice = ChooseSlips(model, slip_limit, level, &out.solves);
-  const double d_best = BestLevelCoeff(choice);
-  SlopeSearch search(model, std::move(choice.slips), std::move(choice.level), &out.solves);
-  search.Seed(0.0, d_best);
-  out.reason = "traction";
-  if (std::fabs(d_best) <= kGradeDrawbarTol) {
-    SetEquilibriumGrade(0.0, &out);
-    return out;
-  }
-  const Bracket bracket = FindBracket(search, d_best);
-  switch (bracket.kind) {
-    case Bracket::kRoot:
-      SetEquilibriumGrade(bracket.lo, &out);
-      break;
-    case Bracket::kBound:
-      SetEquilibriumGrade(bracket.lo, &out);
-      out.reason = "slope-bound";
-      break;
-    case Bracket::kNoMobile:
-      out.status = search.failure_status();
-      out.reason = ToString(out.status);
-      break;
-    case Bracket::kExhausted:
-      out.status = VehicleStatus::kNotConverged;
-      out.reason = ToString(out.status);
-      break;
-    case Bracket::kBracketed:
-      SolveBracket(search, bracket, &out);
-      break;
-  }
+  SearchEquilibriumGrade(model, level, &out);
   return out;
 }
 

@@ -225,6 +225,19 @@ TEST(Gradeability, SlipLimitOutsideZeroOneIsAnInputError) {
   }
 }
 
+TEST(Gradeability, FromALevelStateGivesTheSameAnswerWithOneSolveLess) {
+  const VehicleModel model(FedAlpha(), Db().Find("krc_fgs_wet_2018_06_29"));
+  const GradeabilityResult a = ComputeGradeability(model, 0.9);
+  const GradeabilityResult b =
+      ComputeGradeability(model, SolveWithoutHitchLiftOff(model, 0.9, 0.0));
+  EXPECT_EQ(a.grade_rule_pct, b.grade_rule_pct);
+  EXPECT_EQ(a.grade_equilibrium_deg, b.grade_equilibrium_deg);
+  EXPECT_EQ(a.reason, b.reason);
+  EXPECT_EQ(a.solves, b.solves + 1);
+  EXPECT_THAT([&] { ComputeGradeability(model, model.Solve(0.9, 0.1)); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr("level-ground state")));
+}
+
 TEST(SolveWithoutHitchLiftOff, KeepsOrdinaryStatesAndReplacesDrawbarLiftOff) {
   const VehicleModel soil(FedAlpha(), Db().Find("krc_cgs_dry_2018_06_05"));
   int solves = 0;

@@ -91,6 +91,13 @@ inline constexpr double kGradeAngleTol = 1e-6;
 /// returns NaN: the status and reason say what happened.
 GradeabilityResult ComputeGradeability(const VehicleModel& model, double slip_limit);
 
+/// The same from the level-ground state at the slip limit, as
+/// SolveGoNoGoLevel (go_nogo.hpp) or SolveWithoutHitchLiftOff(model, limit,
+/// 0) gives it (saves that solve when the caller has it; `solves` then
+/// counts only the further calls). Throws InputError unless level.slope_rad
+/// is 0 and level.slip is in (0, 1].
+GradeabilityResult ComputeGradeability(const VehicleModel& model, const VehicleState& level);
+
 /// VehicleModel::Solve(slip, slope_rad, drawbar_guess_N, previous), except
 /// that a state with status kAxleLiftOff is replaced by
 /// SolveAtDrawbar(slip, slope_rad, 0): the wheels' net force with the axle

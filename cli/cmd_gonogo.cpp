@@ -189,8 +189,9 @@ int RunGoNoGo(int argc, char** argv) {
   Summary summary;
   summary.has_area = reader.has_area();
 
+  // On stdout, nothing is written before the first batch is read and
+  // evaluated: a bad row among the first kUnitsPerBatch leaves no output.
   AtomicOutput out(out_path);
-  out.stream() << kGoNoGoCsvHeader << '\n';
   std::vector<TerrainUnit> units(kUnitsPerBatch);
   std::vector<GoNoGoCase> cases(kUnitsPerBatch);
   std::vector<GoNoGoResult> results(kUnitsPerBatch);
@@ -202,6 +203,7 @@ int RunGoNoGo(int argc, char** argv) {
     }
     more = n == kUnitsPerBatch;
     EvaluateGoNoGoBatch(cases.data(), n, slip, threads, results.data());
+    if (summary.units == 0) out.stream() << kGoNoGoCsvHeader << '\n';
     for (std::size_t k = 0; k < n; ++k) {
       WriteRow(out.stream(), units[k], results[k]);
       summary.Add(units[k], results[k]);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -254,6 +255,33 @@ INSTANTIATE_TEST_SUITE_P(
       std::string name = param_info.param.file;
       return name.substr(10, name.size() - 14);  // units_bad_X.csv -> X
     });
+
+TEST(CliGoNoGo, BadRowWritesNothingOnStdoutEither) {
+  const auto run = RunCli("gonogo --vehicle fed_alpha --units tests/data/units_bad_slope.csv");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.out, "");
+}
+
+TEST(CliGoNoGo, HeaderOnlyFileGivesHeaderOnlyOutput) {
+  const std::string units = ::testing::TempDir() + "terramob_gonogo_header_only.csv";
+  std::ofstream(units) << "unit_id,slope_pct,terrain_id\n";
+  const auto run = RunCli("gonogo --vehicle fed_alpha --units " + units);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_EQ(run.out, kHeader);
+  EXPECT_THAT(run.err, HasSubstr("0 units read"));
+}
+
+TEST(CliGoNoGo, InlineTerrainMissingAModelValueNamesTheLine) {
+  const std::string units = ::testing::TempDir() + "terramob_gonogo_no_K.csv";
+  std::ofstream(units) << "unit_id,slope_pct,n,keq_kN_per_m^(n+2),c_kPa,phi_deg\n"
+                          "u1,5,0.8,500,1,30\n";
+  const std::string out = OutPath("no_K");
+  const auto run = RunCli("gonogo --vehicle fed_alpha --units " + units + " --out " + out);
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.err, HasSubstr(units + ":2: unit 'u1'"));
+  EXPECT_THAT(run.err, HasSubstr("K_cm"));
+  EXPECT_FALSE(FileExists(out));
+}
 
 TEST(CliGoNoGo, BadOptionsExitTwo) {
   EXPECT_EQ(

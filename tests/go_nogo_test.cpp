@@ -272,7 +272,7 @@ TEST(CliGoNoGo, HeaderOnlyFileGivesHeaderOnlyOutput) {
 }
 
 TEST(CliGoNoGo, InlineTerrainMissingAModelValueNamesTheLine) {
-  const std::string units = ::testing::TempDir() + "terramob_gonogo_no_K.csv";
+  const std::string units = ::testing::TempDir() + "terramob_units_no_K.csv";
   std::ofstream(units) << "unit_id,slope_pct,n,keq_kN_per_m^(n+2),c_kPa,phi_deg\n"
                           "u1,5,0.8,500,1,30\n";
   const std::string out = OutPath("no_K");

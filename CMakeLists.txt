@@ -67,3 +67,4 @@ if(TERRAMOB_BUILD_BENCHMARKS)
 endif()
 
 include(cmake/install.cmake)
+include(cmake/report.cmake)

@@ -55,7 +55,8 @@ void EvaluateModel(const VehicleModel& model, double slope_pct, BatchOutcome* ou
   } else {
     NoteProblem(&problems, "slip90", high.status);
   }
-  const GradeabilityResult grade = ComputeGradeability(model, kBatchHighSlip);
+  // From the 90 % level state already solved: one solve fewer, the same result.
+  const GradeabilityResult grade = ComputeGradeability(model, high);
   if (grade.status == VehicleStatus::kOk) {
     out->grade_equilibrium_pct = grade.grade_equilibrium_pct;
   } else {

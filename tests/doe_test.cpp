@@ -256,6 +256,9 @@ struct BadRangesCase {
   std::vector<std::string> message_parts;
 };
 
+// Test names in ctest show the file, not the bytes of the struct.
+void PrintTo(const BadRangesCase& c, std::ostream* os) { *os << c.file; }
+
 class BadRanges : public ::testing::TestWithParam<BadRangesCase> {};
 
 TEST_P(BadRanges, NameFileLineColumnAndValue) {
@@ -381,6 +384,9 @@ struct BadPointsCase {
   const char* file;
   std::vector<std::string> message_parts;
 };
+
+// Test names in ctest show the file, not the bytes of the struct.
+void PrintTo(const BadPointsCase& c, std::ostream* os) { *os << c.file; }
 
 class BadPoints : public ::testing::TestWithParam<BadPointsCase> {};
 

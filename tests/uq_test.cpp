@@ -325,6 +325,9 @@ struct BadUncertaintyCase {
   std::vector<std::string> message_parts;
 };
 
+// Test names in ctest show the file, not the bytes of the struct.
+void PrintTo(const BadUncertaintyCase& c, std::ostream* os) { *os << c.file; }
+
 class BadUncertainty : public ::testing::TestWithParam<BadUncertaintyCase> {};
 
 TEST_P(BadUncertainty, NameFileLineColumnAndValue) {

@@ -89,6 +89,7 @@ int RunGrade(int argc, char** argv) {
   const TerrainDatabase db = LoadTerrainDatabase(model);
   const VehicleModel vehicle_model(vehicle, db.Find(terrain_id), MakeVehicleOptions(model));
   std::vector<GradeabilityResult> rows;
+  rows.reserve(limits.size());
   for (double limit : limits) rows.push_back(ComputeGradeability(vehicle_model, limit));
   PrintNotes(vehicle_model.notes());
   AtomicOutput out(out_path);

@@ -70,8 +70,8 @@ const char* NextNonBlankLine(io::LineReader* reader, const std::string& path) {
 std::vector<std::string> UnitsFileColumns() {
   std::vector<std::string> names = {"unit_id", "slope_pct", "terrain_id"};
   for (const std::string& name : TerrainNumericColumns()) names.push_back(name);
-  names.push_back("description");
-  names.push_back("area_km2");
+  names.emplace_back("description");
+  names.emplace_back("area_km2");
   return names;
 }
 

@@ -5,6 +5,7 @@
 
 #include <boost/program_options.hpp>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -23,7 +24,7 @@ constexpr double kProgressIntervalS = 0.25;  // redraw the bar at most 4 times a
 constexpr int kBarWidth = 30;
 
 std::string FormatDuration(double seconds) {
-  const long s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   char text[32];
   std::snprintf(text, sizeof(text), "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
   return text;
@@ -46,13 +47,14 @@ class ProgressBar {
     last_draw_ = elapsed;
     const double fraction = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
     const double rate = elapsed > 0 ? static_cast<double>(done - first_done_) / elapsed : 0.0;
-    const double eta = rate > 0 ? static_cast<double>(total - done) / rate : 0.0;
+    const std::string eta =
+        rate > 0 ? FormatDuration(static_cast<double>(total - done) / rate) : "--:--:--";
     const int filled = static_cast<int>(fraction * kBarWidth);
     std::fprintf(stderr, "\r[%s%s] %5.1f%% %llu/%llu  %.0f rows/s  ETA %s ",
                  std::string(static_cast<std::size_t>(filled), '#').c_str(),
                  std::string(static_cast<std::size_t>(kBarWidth - filled), '.').c_str(),
                  100.0 * fraction, static_cast<unsigned long long>(done),
-                 static_cast<unsigned long long>(total), rate, FormatDuration(eta).c_str());
+                 static_cast<unsigned long long>(total), rate, eta.c_str());
     if (done >= total) std::fprintf(stderr, "\n");
     std::fflush(stderr);
   }

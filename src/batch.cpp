@@ -10,6 +10,7 @@
 #include <map>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "terramob/atomic_output.hpp"
 #include "terramob/error.hpp"
@@ -286,7 +287,7 @@ class Pipeline {
   void Fail(std::exception_ptr error) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
-      if (!error_) error_ = error;
+      if (!error_) error_ = std::move(error);
       abort_ = true;
     }
     work_ready_.notify_all();

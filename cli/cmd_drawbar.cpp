@@ -54,7 +54,7 @@ int RunDrawbar(int argc, char** argv) {
   }
   const std::vector<double> slips =
       MakeSlipRange(slip_from, slip_to, slip_step, "--slip-from/--slip-to/--slip-step");
-  const VehicleParams vehicle = ReadVehicleFile(vehicle_path);
+  const VehicleParams vehicle = ReadVehicleFile(ResolveVehicleFile(vehicle_path));
   const TerrainDatabase db = LoadTerrainDatabase(model);
   const VehicleModel vehicle_model(vehicle, db.Find(terrain_id), MakeVehicleOptions(model));
   const std::vector<VehicleState> rows =

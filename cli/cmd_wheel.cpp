@@ -55,7 +55,7 @@ int RunWheel(int argc, char** argv) {
     ThrowInputError("", 0, "--rut-pu-kPa", std::to_string(rut_pu_kPa), ">= 0");
   if (!(load_kN >= 0.0)) ThrowInputError("", 0, "--load-kN", std::to_string(load_kN), ">= 0");
   const std::vector<double> slips = ParseSlipSpec(slip_text);
-  const VehicleParams vehicle = ReadVehicleFile(vehicle_path);
+  const VehicleParams vehicle = ReadVehicleFile(ResolveVehicleFile(vehicle_path));
   if (axle < 1 || static_cast<std::size_t>(axle) > vehicle.axles.size()) {
     ThrowInputError("", 0, "--axle", std::to_string(axle),
                     "an axle number in [1, " + std::to_string(vehicle.axles.size()) + "]");

@@ -47,7 +47,7 @@ void WriteDrawbarTable(std::ostream& out, const std::vector<VehicleState>& rows)
                 "rut_cm");
   out << line;
   for (std::size_t k = 1; k <= axles; ++k) {
-    std::snprintf(line, sizeof(line), " | a%zu_load_kN a%zu_sink_cm %-7s", k, k, "mode");
+    std::snprintf(line, sizeof(line), " | a%zu_load_kN a%zu_sink_cm %-12s", k, k, "mode");
     out << line;
   }
   out << "  status\n";
@@ -57,7 +57,7 @@ void WriteDrawbarTable(std::ostream& out, const std::vector<VehicleState>& rows)
                   100.0 * s.rut_depth_m);
     out << line;
     for (const AxleState& a : s.axles) {
-      std::snprintf(line, sizeof(line), " | %10.3f %11.2f %-7s", 1e-3 * a.load_N,
+      std::snprintf(line, sizeof(line), " | %10.3f %11.2f %-12s", 1e-3 * a.load_N,
                     100.0 * a.wheel.sinkage_m, ToString(a.wheel.mode));
       out << line;
     }

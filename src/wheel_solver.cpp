@@ -6,6 +6,7 @@
 
 #include "terramob/bulldozing.hpp"
 #include "terramob/error.hpp"
+#include "terramob/number_format.hpp"
 #include "terramob/root_finding.hpp"
 
 namespace terramob {
@@ -129,10 +130,10 @@ WheelModel::WheelModel(const TerrainParams& terrain, const TireParams& tire,
     hard_surface_ = true;
     mu_ = *terrain.mu;
     hard_i0_ = terrain.hard_surface_i0;
-    notes_.push_back("terrain '" + terrain.id +
-                     "' is a hard surface (SPEC T6): thrust mu Wz (1 - exp(-i/i0)), mu = " +
-                     std::to_string(mu_) + ", i0 = " + std::to_string(hard_i0_) +
-                     "; resistance f_rr Wz");
+    notes_.push_back(
+        "terrain '" + terrain.id +
+        "' is a hard surface (SPEC T6): thrust mu Wz (1 - exp(-i/i0)), mu = " + FormatNumber(mu_) +
+        ", i0 = " + FormatNumber(hard_i0_) + "; resistance f_rr Wz");
     return;
   }
   k_ = terrain.Modulus(tire.width_m);

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "support/run_cli.hpp"
 #include "terramob/error.hpp"
 
 namespace terramob {
@@ -29,13 +30,6 @@ constexpr double kConversionTol = 1e-12;  // relative
 const std::string kSourceDir = TERRAMOB_SOURCE_DIR;
 const std::string kFedAlpha = kSourceDir + "/vehicles/fed_alpha.ini";
 const std::string kTestData = kSourceDir + "/tests/data/";
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 /// Writes `text` to a file in the test temp directory and returns its path.
 std::string WriteTemp(const std::string& name, const std::string& text) {
@@ -317,30 +311,13 @@ TEST(ResolveVehicleFile, BareNameFindsTheBundledVehicle) {
 
 // --- terramob vehicle -----------------------------------------------------
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-CliRun RunCli(const std::string& arguments) {
-  // One pair of files per test: ctest may run the tests in parallel.
-  const std::string base = ::testing::TempDir() + "vehicle_cli_" +
-                           ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  const std::string out = base + ".out";
-  const std::string err = base + ".err";
-  const std::string command =
-      std::string(TERRAMOB_CLI_PATH) + " vehicle " + arguments + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  CliRun run;
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
+/// Runs `terramob vehicle ARGUMENTS`.
+testing::CliRun RunCli(const std::string& arguments) {
+  return testing::RunCli("vehicle " + arguments);
 }
 
 TEST(VehicleCommand, FedAlphaStaticLoads) {
-  const CliRun run = RunCli("--vehicle " + kFedAlpha);
+  const testing::CliRun run = RunCli("--vehicle " + kFedAlpha);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("53.755 kN"));
   EXPECT_THAT(run.out, HasSubstr("3.3020 m"));
@@ -351,7 +328,7 @@ TEST(VehicleCommand, FedAlphaStaticLoads) {
 }
 
 TEST(VehicleCommand, CsvFormat) {
-  const CliRun run = RunCli("--vehicle fed_alpha --format csv");
+  const testing::CliRun run = RunCli("--vehicle fed_alpha --format csv");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("quantity,value,unit\n"));
   EXPECT_THAT(run.out, HasSubstr("axle1_static_load,27.8445"));
@@ -360,21 +337,21 @@ TEST(VehicleCommand, CsvFormat) {
 }
 
 TEST(VehicleCommand, TowedAxleIsNotListedAsDriven) {
-  const CliRun run = RunCli("--vehicle " + kTestData + "towed_axle.ini");
+  const testing::CliRun run = RunCli("--vehicle " + kTestData + "towed_axle.ini");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_THAT(run.out, HasSubstr("driven: 1, 2\n"));
   EXPECT_THAT(run.out, HasSubstr("no (track difference 0.5000 m)"));
 }
 
 TEST(VehicleCommand, BadFormatIsExitCode2) {
-  const CliRun run = RunCli("--vehicle fed_alpha --format xml");
+  const testing::CliRun run = RunCli("--vehicle fed_alpha --format xml");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("'--format' = 'xml'"));
 }
 
 TEST(VehicleCommand, UnknownKeyIsExitCode2) {
   const std::string file = kTestData + "bad_unknown_key.ini";
-  const CliRun run = RunCli("--vehicle " + file);
+  const testing::CliRun run = RunCli("--vehicle " + file);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr(file + ":23: unknown key 'body.weight_kg' = '53.755'"));
   EXPECT_TRUE(run.out.empty());
@@ -382,7 +359,7 @@ TEST(VehicleCommand, UnknownKeyIsExitCode2) {
 
 TEST(VehicleCommand, OneAxleIsExitCode2) {
   const std::string file = kTestData + "bad_one_axle.ini";
-  const CliRun run = RunCli("--vehicle " + file);
+  const testing::CliRun run = RunCli("--vehicle " + file);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr(file + ":"));
   EXPECT_THAT(run.err, HasSubstr("expected at least 2 axles"));
@@ -390,7 +367,7 @@ TEST(VehicleCommand, OneAxleIsExitCode2) {
 
 TEST(VehicleCommand, NonNumericValueIsExitCode2) {
   const std::string file = kTestData + "bad_non_numeric.ini";
-  const CliRun run = RunCli("--vehicle " + file);
+  const testing::CliRun run = RunCli("--vehicle " + file);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr(file + ":52: field 'axle2.track_m' = '1.95.91'"));
   EXPECT_THAT(run.err, HasSubstr("expected a finite number"));
@@ -398,13 +375,13 @@ TEST(VehicleCommand, NonNumericValueIsExitCode2) {
 
 TEST(VehicleCommand, MissingRequiredKeyIsExitCode2) {
   const std::string file = kTestData + "bad_missing_key.ini";
-  const CliRun run = RunCli("--vehicle " + file);
+  const testing::CliRun run = RunCli("--vehicle " + file);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("missing required key 'body.cg_height_m'"));
 }
 
 TEST(VehicleCommand, MissingVehicleOptionIsExitCode2) {
-  const CliRun run = RunCli("");
+  const testing::CliRun run = RunCli("");
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_THAT(run.err, HasSubstr("vehicle"));
 }

@@ -2,6 +2,7 @@
 // Runs the terramob CLI binary from a test and captures its exit code,
 // standard output and standard error.
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 

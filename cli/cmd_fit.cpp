@@ -83,7 +83,13 @@ bool ParseOptions(int argc, char** argv, FitCommandOptions* o) {
   po::variables_map vm;
   po::store(po::command_line_parser(argc, argv).options(all).positional(positional).run(), vm);
   if (vm.count("help")) {
-    std::cout << visible << "\n";
+    std::cout
+        << "usage: terramob fit pressure-sinkage|shear|repetitive --data FILE [options]\n\n"
+           "Fits terrain parameters to bevameter data with NLopt (SPEC P5; docs/FITTING.md).\n\n"
+        << visible << "\n"
+        << "exit codes: 0 ok (also for a fit that did not converge: see its status),\n"
+           "            1 internal error, 2 bad command line or input file,\n"
+           "            3 output file could not be written\n";
     return false;
   }
   po::notify(vm);

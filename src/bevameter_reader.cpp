@@ -18,6 +18,7 @@
 #include <map>
 #include <optional>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
 
@@ -26,18 +27,12 @@ namespace {
 
 constexpr double kPaPerKPa = 1e3;  // files give pressures and stresses in kPa (SPEC section 1)
 
-std::string Trim(const std::string& text) {
-  const std::size_t begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  return text.substr(begin, text.find_last_not_of(" \t\r") - begin + 1);
-}
-
 std::vector<std::string> Split(const std::string& line) {
   std::vector<std::string> cells;
   std::size_t begin = 0;
   while (true) {
     const std::size_t comma = line.find(',', begin);
-    cells.push_back(Trim(line.substr(begin, comma - begin)));
+    cells.push_back(TrimBlanks(line.substr(begin, comma - begin)));
     if (comma == std::string::npos) return cells;
     begin = comma + 1;
   }
@@ -94,7 +89,7 @@ class CsvRows {
   std::optional<std::string> NextContentLine() {
     while (const char* raw = reader_.next_line()) {
       line_ = static_cast<long>(reader_.get_file_line());
-      const std::string text = Trim(raw);
+      const std::string text = TrimBlanks(raw);
       if (!text.empty() && text[0] != '#') return text;
     }
     return std::nullopt;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <set>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/doe.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
@@ -13,14 +14,6 @@ namespace terramob {
 namespace {
 
 constexpr double kMaxAbsSlopePct = 1000.0;  // as `drawbar --slope-pct`: (-1000, 1000) %
-
-std::string Location(const std::string& file, long line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
-
-bool IsBlank(const std::string& text) {
-  return text.find_first_not_of(" \t\r") == std::string::npos;
-}
 
 std::string KnownColumns() {
   std::string known = std::string(kPointIdColumn) + ", " + kSlopeColumn;
@@ -55,11 +48,11 @@ PointsLayout::PointsLayout(std::vector<std::string> columns, const std::string& 
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     const std::string& name = columns_[k];
     if (name != kPointIdColumn && name != kSlopeColumn && !IsTerrainColumn(name)) {
-      throw InputError(Location(file, line) + "unknown column '" + name + "': expected " +
+      throw InputError(FileLinePrefix(file, line) + "unknown column '" + name + "': expected " +
                        KnownColumns());
     }
     if (!seen.insert(name).second) {
-      throw InputError(Location(file, line) + "column '" + name +
+      throw InputError(FileLinePrefix(file, line) + "column '" + name +
                        "' appears twice: expected each column once");
     }
     if (name == kPointIdColumn) point_id_index_ = k;
@@ -67,7 +60,7 @@ PointsLayout::PointsLayout(std::vector<std::string> columns, const std::string& 
   }
   for (const char* required : {kPointIdColumn, kSlopeColumn}) {
     if (!seen.count(required)) {
-      throw InputError(Location(file, line) + "missing column '" + required +
+      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
                        "': expected a header with point_id, slope_pct and terrain columns");
     }
   }
@@ -79,7 +72,7 @@ Point ParsePointRow(const PointsLayout& layout, const std::string& text, const s
   point.fields = SplitCsvLine(text, file, line);
   const std::vector<std::string>& columns = layout.columns();
   if (point.fields.size() != columns.size()) {
-    throw InputError(Location(file, line) + std::to_string(point.fields.size()) +
+    throw InputError(FileLinePrefix(file, line) + std::to_string(point.fields.size()) +
                      " fields: expected " + std::to_string(columns.size()) +
                      ", one per header column (enclose a field holding a comma in double quotes)");
   }
@@ -96,7 +89,7 @@ Point ParsePointRow(const PointsLayout& layout, const std::string& text, const s
   try {
     Validate(point.terrain);
   } catch (const InputError& e) {
-    throw InputError(Location(file, line) + e.what());
+    throw InputError(FileLinePrefix(file, line) + e.what());
   }
   return point;
 }
@@ -109,7 +102,7 @@ PointsLayout PointsReader::ReadHeader(std::ifstream* in, const std::string& path
   std::string text;
   while (ReadLine(in, path, &text)) {
     ++*line;
-    if (!IsBlank(text)) return PointsLayout(SplitCsvLine(text, path, *line), path, *line);
+    if (!IsBlankLine(text)) return PointsLayout(SplitCsvLine(text, path, *line), path, *line);
   }
   throw InputError(path +
                    ": empty file: expected a header line (point_id, slope_pct and terrain "
@@ -119,7 +112,7 @@ PointsLayout PointsReader::ReadHeader(std::ifstream* in, const std::string& path
 bool PointsReader::Next(PointLine* line) {
   while (ReadLine(&in_, path_, &line->text)) {
     line->line = ++line_;
-    if (!IsBlank(line->text)) return true;
+    if (!IsBlankLine(line->text)) return true;
   }
   return false;
 }

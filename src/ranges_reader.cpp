@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
 #include "terramob/terrain_columns.hpp"
@@ -17,14 +18,6 @@ constexpr double kMaxAbsSlopePct = 1000.0;  // as `drawbar --slope-pct`: (-1000,
 const std::vector<std::string>& RangesColumns() {
   static const std::vector<std::string> columns = {"parameter", "low", "high", "levels", "scale"};
   return columns;
-}
-
-std::string Location(const std::string& file, long line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
-
-bool IsBlank(const std::string& text) {
-  return text.find_first_not_of(" \t\r") == std::string::npos;
 }
 
 std::string StripCarriageReturn(std::string text) {
@@ -41,17 +34,17 @@ std::map<std::string, std::size_t> ParseHeader(const std::string& text, const st
     bool known = false;
     for (const std::string& column : RangesColumns()) known = known || column == names[k];
     if (!known) {
-      throw InputError(Location(file, line) + "unknown column '" + names[k] +
+      throw InputError(FileLinePrefix(file, line) + "unknown column '" + names[k] +
                        "': expected parameter, low, high and optionally levels, scale");
     }
     if (!index.emplace(names[k], k).second) {
-      throw InputError(Location(file, line) + "column '" + names[k] +
+      throw InputError(FileLinePrefix(file, line) + "column '" + names[k] +
                        "' appears twice: expected each column once");
     }
   }
   for (const char* required : {"parameter", "low", "high"}) {
     if (!index.count(required)) {
-      throw InputError(Location(file, line) + "missing column '" + required +
+      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
                        "': expected the header parameter,low,high[,levels][,scale]");
     }
   }
@@ -135,15 +128,16 @@ std::vector<ParameterRange> ReadRangesFile(const std::string& path) {
   while (std::getline(in, text)) {
     ++line;
     text = StripCarriageReturn(text);
-    if (IsBlank(text)) continue;
+    if (IsBlankLine(text)) continue;
     if (index.empty()) {
       index = ParseHeader(text, path, line);
       continue;
     }
     const std::vector<std::string> fields = SplitCsvLine(text, path, line);
     if (fields.size() != index.size()) {
-      throw InputError(Location(path, line) + std::to_string(fields.size()) + " fields: expected " +
-                       std::to_string(index.size()) + ", one per header column");
+      throw InputError(FileLinePrefix(path, line) + std::to_string(fields.size()) +
+                       " fields: expected " + std::to_string(index.size()) +
+                       ", one per header column");
     }
     ParameterRange range = ParseRow(fields, index, path, line);
     const auto [it, inserted] = seen.emplace(range.parameter, line);

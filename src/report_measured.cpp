@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
 #include "terramob/terrain_db_reader.hpp"
@@ -17,16 +18,6 @@ const std::vector<std::string>& Columns() {
   return columns;
 }
 
-std::string Trim(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  if (first == std::string::npos) return "";
-  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
-}
-
-std::string Location(const std::string& file, long line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
-
 /// Column name -> position, checked against Columns().
 std::map<std::string, std::size_t> ParseHeader(const std::string& text, const std::string& file,
                                                long line) {
@@ -34,7 +25,7 @@ std::map<std::string, std::size_t> ParseHeader(const std::string& text, const st
   const std::vector<std::string> fields = SplitCsvLine(text, file, line);
   const std::set<std::string> known(Columns().begin(), Columns().end());
   for (std::size_t k = 0; k < fields.size(); ++k) {
-    const std::string name = Trim(fields[k]);
+    const std::string name = TrimBlanks(fields[k]);
     if (!known.count(name)) {
       ThrowInputError(file, line, "header column " + std::to_string(k + 1), name,
                       "one of terrain_id, test, quantity, min, max, unit, source");
@@ -46,7 +37,7 @@ std::map<std::string, std::size_t> ParseHeader(const std::string& text, const st
   }
   for (const std::string& name : Columns()) {
     if (!position.count(name)) {
-      ThrowInputError(file, line, "header", Trim(text),
+      ThrowInputError(file, line, "header", TrimBlanks(text),
                       "the columns terrain_id, test, quantity, min, max, unit, source (missing '" +
                           name + "')");
     }
@@ -74,10 +65,11 @@ MeasuredRange ParseRow(const std::map<std::string, std::size_t>& position, const
                        const std::string& file, long line) {
   std::vector<std::string> fields = SplitCsvLine(text, file, line);
   if (fields.size() != position.size()) {
-    throw InputError(Location(file, line) + std::to_string(fields.size()) + " fields: expected " +
-                     std::to_string(position.size()) + ", one per header column");
+    throw InputError(FileLinePrefix(file, line) + std::to_string(fields.size()) +
+                     " fields: expected " + std::to_string(position.size()) +
+                     ", one per header column");
   }
-  for (std::string& f : fields) f = Trim(f);
+  for (std::string& f : fields) f = TrimBlanks(f);
   const auto field = [&](const char* name) { return fields[position.at(name)]; };
   MeasuredRange m;
   m.terrain_id = field("terrain_id");
@@ -118,7 +110,7 @@ std::vector<MeasuredRange> ReadMeasuredRanges(const std::string& path) {
   while (std::getline(in, text)) {
     ++line;
     if (line == 1 && text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);  // UTF-8 BOM
-    if (Trim(text).empty()) continue;
+    if (TrimBlanks(text).empty()) continue;
     if (position.empty()) {
       position = ParseHeader(text, path, line);
       continue;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
 
@@ -124,13 +125,6 @@ std::string JoinNames(const std::vector<std::string>& names) {
                   "a text terrain column (" + JoinNames(TerrainTextColumns()) + ")");
 }
 
-std::string Trim(const std::string& text) {
-  const std::size_t begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const std::size_t end = text.find_last_not_of(" \t\r");
-  return text.substr(begin, end - begin + 1);
-}
-
 // "inf" / "nan" parse with strtod but are not accepted values.
 bool IsNonFiniteNumber(const std::string& text) {
   char* end = nullptr;
@@ -178,7 +172,7 @@ bool IsTerrainColumn(const std::string& column) {
 
 void SetTerrainField(TerrainParams* terrain, const std::string& column, const std::string& text,
                      const std::string& file, long line) {
-  const std::string value = Trim(text);
+  const std::string value = TrimBlanks(text);
   if (const TextColumn* text_column = FindText(column)) {
     if (column == "id" && value.empty()) {
       ThrowInputError(file, line, column, text, "a non-empty terrain id");

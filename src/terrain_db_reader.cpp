@@ -15,6 +15,7 @@
 #include <set>
 #include <utility>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/terrain_columns.hpp"
 
@@ -27,67 +28,28 @@ namespace fs = std::filesystem;
 constexpr std::size_t kMaxIdsListed = 20;
 constexpr std::size_t kNearestIdsListed = 5;
 
-std::string Location(const std::string& file, long line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
-
-std::string Trim(const std::string& text) {
-  const std::size_t begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const std::size_t end = text.find_last_not_of(" \t\r");
-  return text.substr(begin, end - begin + 1);
-}
-
-[[noreturn]] void ThrowCsvError(const std::string& file, long line, std::size_t column,
-                                const std::string& problem) {
-  throw InputError(Location(file, line) + "column " + std::to_string(column) + ": " + problem +
-                   ": expected a field in double quotes (\"\" for a quote inside it) followed by "
-                   "a comma or the end of the line");
-}
-
-// Reads a quoted field starting at text[*pos] == '"'; leaves *pos after the
-// closing quote.
-std::string ReadQuotedField(const std::string& text, std::size_t* pos, const std::string& file,
-                            long line, std::size_t column) {
-  std::string field;
-  std::size_t i = *pos + 1;
-  while (true) {
-    if (i >= text.size()) ThrowCsvError(file, line, column, "unterminated quoted field");
-    if (text[i] == '"') {
-      if (i + 1 < text.size() && text[i + 1] == '"') {
-        field += '"';
-        i += 2;
-        continue;
-      }
-      *pos = i + 1;
-      return field;
-    }
-    field += text[i++];
-  }
-}
-
 // The header: trimmed column names, each a known terrain column, no repeats,
 // `id` and `source` present.
 std::vector<std::string> ParseHeader(const std::string& text, const std::string& file, long line) {
   std::vector<std::string> columns = SplitCsvLine(text, file, line);
   std::set<std::string> seen;
   for (std::string& column : columns) {
-    column = Trim(column);
+    column = TrimBlanks(column);
     if (!IsTerrainColumn(column)) {
       std::string known;
       for (const auto& name : TerrainTextColumns()) known += (known.empty() ? "" : ", ") + name;
       for (const auto& name : TerrainNumericColumns()) known += ", " + name;
-      throw InputError(Location(file, line) + "unknown column '" + column +
+      throw InputError(FileLinePrefix(file, line) + "unknown column '" + column +
                        "': expected a terrain column (" + known + ")");
     }
     if (!seen.insert(column).second) {
-      throw InputError(Location(file, line) + "column '" + column +
+      throw InputError(FileLinePrefix(file, line) + "column '" + column +
                        "' appears twice: expected each column once");
     }
   }
   for (const char* required : {"id", "source"}) {
     if (!seen.count(required)) {
-      throw InputError(Location(file, line) + "missing column '" + required +
+      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
                        "': expected a header with at least the columns id and source");
     }
   }
@@ -99,8 +61,8 @@ TerrainParams ParseRow(const std::vector<std::string>& columns, const std::strin
                        const std::string& file, long line) {
   const std::vector<std::string> fields = SplitCsvLine(text, file, line);
   if (fields.size() != columns.size()) {
-    throw InputError(Location(file, line) + std::to_string(fields.size()) + " fields: expected " +
-                     std::to_string(columns.size()) +
+    throw InputError(FileLinePrefix(file, line) + std::to_string(fields.size()) +
+                     " fields: expected " + std::to_string(columns.size()) +
                      ", one per header column (enclose a field holding a comma in double quotes)");
   }
   TerrainParams terrain;
@@ -114,7 +76,7 @@ TerrainParams ParseRow(const std::vector<std::string>& columns, const std::strin
   try {
     Validate(terrain);
   } catch (const InputError& e) {
-    throw InputError(Location(file, line) + e.what());
+    throw InputError(FileLinePrefix(file, line) + e.what());
   }
   return terrain;
 }
@@ -135,7 +97,7 @@ std::unique_ptr<io::LineReader> OpenLines(const std::string& path) {
 const char* NextNonBlankLine(io::LineReader* reader, const std::string& path) {
   try {
     while (const char* text = reader->next_line()) {
-      if (!Trim(text).empty()) return text;
+      if (!TrimBlanks(text).empty()) return text;
     }
   } catch (const io::error::base& e) {
     throw InputError(path + ": " + e.what());
@@ -181,30 +143,6 @@ std::string SuggestIds(const std::vector<TerrainRecord>& records, const std::str
 
 }  // namespace
 
-std::vector<std::string> SplitCsvLine(const std::string& text, const std::string& file, long line) {
-  std::vector<std::string> fields;
-  std::size_t pos = 0;
-  while (true) {
-    const std::size_t column = fields.size() + 1;
-    if (pos < text.size() && text[pos] == '"') {
-      fields.push_back(ReadQuotedField(text, &pos, file, line, column));
-      if (pos < text.size() && text[pos] != ',') {
-        ThrowCsvError(file, line, column, "text after the closing quote");
-      }
-    } else {
-      const std::size_t end = std::min(text.find(',', pos), text.size());
-      std::string field = text.substr(pos, end - pos);
-      if (field.find('"') != std::string::npos) {
-        ThrowCsvError(file, line, column, "a '\"' inside an unquoted field '" + field + "'");
-      }
-      fields.push_back(Trim(field));
-      pos = end;
-    }
-    if (pos >= text.size()) return fields;
-    ++pos;  // the comma
-  }
-}
-
 std::string PressureSinkageLabel(const TerrainParams& terrain) {
   const PressureSinkageForm form = terrain.Form();
   if (form == PressureSinkageForm::kEquivalent && !terrain.keq) return "keq (kc=0)";
@@ -222,14 +160,6 @@ std::string PressureSinkageLaw(const TerrainParams& terrain) {
       return "rigid surface, thrust mu W (1 - exp(-i/i0)), no sinkage (SPEC T6)";
   }
   return "?";
-}
-
-std::string QuoteCsvField(const std::string& field) {
-  const bool plain = field.find_first_of(",\"\r\n") == std::string::npos && Trim(field) == field;
-  if (plain) return field;
-  std::string quoted = "\"";
-  for (const char ch : field) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
-  return quoted + "\"";
 }
 
 TerrainDatabase TerrainDatabase::LoadDirectory(const std::string& dir) {

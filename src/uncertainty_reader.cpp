@@ -3,6 +3,7 @@
 #include <fstream>
 #include <map>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/doe.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
@@ -17,14 +18,6 @@ const std::vector<std::string>& UncertaintyColumns() {
   return columns;
 }
 
-std::string Location(const std::string& file, long line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
-
-bool IsBlank(const std::string& text) {
-  return text.find_first_not_of(" \t\r") == std::string::npos;
-}
-
 // Column name -> field index; all three columns required.
 std::map<std::string, std::size_t> ParseHeader(const std::string& text, const std::string& file,
                                                long line) {
@@ -34,17 +27,17 @@ std::map<std::string, std::size_t> ParseHeader(const std::string& text, const st
     bool known = false;
     for (const std::string& column : UncertaintyColumns()) known = known || column == names[k];
     if (!known) {
-      throw InputError(Location(file, line) + "unknown column '" + names[k] +
+      throw InputError(FileLinePrefix(file, line) + "unknown column '" + names[k] +
                        "': expected parameter, distribution, cv");
     }
     if (!index.emplace(names[k], k).second) {
-      throw InputError(Location(file, line) + "column '" + names[k] +
+      throw InputError(FileLinePrefix(file, line) + "column '" + names[k] +
                        "' appears twice: expected each column once");
     }
   }
   for (const std::string& required : UncertaintyColumns()) {
     if (!index.count(required)) {
-      throw InputError(Location(file, line) + "missing column '" + required +
+      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
                        "': expected the header parameter,distribution,cv");
     }
   }
@@ -96,15 +89,16 @@ std::vector<ParameterUncertainty> ReadUncertaintyFile(const std::string& path) {
   while (std::getline(in, text)) {
     ++line;
     if (!text.empty() && text.back() == '\r') text.pop_back();
-    if (IsBlank(text)) continue;
+    if (IsBlankLine(text)) continue;
     if (index.empty()) {
       index = ParseHeader(text, path, line);
       continue;
     }
     const std::vector<std::string> fields = SplitCsvLine(text, path, line);
     if (fields.size() != index.size()) {
-      throw InputError(Location(path, line) + std::to_string(fields.size()) + " fields: expected " +
-                       std::to_string(index.size()) + ", one per header column");
+      throw InputError(FileLinePrefix(path, line) + std::to_string(fields.size()) +
+                       " fields: expected " + std::to_string(index.size()) +
+                       ", one per header column");
     }
     ParameterUncertainty u = ParseRow(fields, index, path, line);
     const auto [it, inserted] = seen.emplace(u.parameter, line);

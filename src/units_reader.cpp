@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <set>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
 #include "terramob/terrain_columns.hpp"
@@ -22,17 +23,6 @@ namespace {
 
 // [%] |slope_pct| bound: 1000 % = 84.3 deg (the bound of the go_nogo layer).
 constexpr double kMaxSlopePct = 1000.0;
-
-std::string Location(const std::string& file, long line) {
-  return file + ":" + std::to_string(line) + ": ";
-}
-
-std::string Trim(const std::string& text) {
-  const std::size_t begin = text.find_first_not_of(" \t\r");
-  if (begin == std::string::npos) return "";
-  const std::size_t end = text.find_last_not_of(" \t\r");
-  return text.substr(begin, end - begin + 1);
-}
 
 bool IsNumericTerrainColumn(const std::string& column) {
   for (const std::string& name : TerrainNumericColumns()) {
@@ -104,7 +94,7 @@ void UnitsReader::ParseHeader(const std::string& text, long line) {
   std::set<std::string> seen;
   for (std::size_t k = 0; k < columns_.size(); ++k) {
     std::string& column = columns_[k];
-    column = Trim(column);
+    column = TrimBlanks(column);
     const int position = static_cast<int>(k);
     if (column == "unit_id") {
       unit_id_column_ = position;
@@ -119,23 +109,23 @@ void UnitsReader::ParseHeader(const std::string& text, long line) {
     } else if (IsNumericTerrainColumn(column)) {
       terrain_columns_.push_back(k);
     } else {
-      throw InputError(Location(path_, line) + "unknown column '" + column + "': expected one of " +
-                       JoinColumns(UnitsFileColumns()));
+      throw InputError(FileLinePrefix(path_, line) + "unknown column '" + column +
+                       "': expected one of " + JoinColumns(UnitsFileColumns()));
     }
     if (!seen.insert(column).second) {
-      throw InputError(Location(path_, line) + "column '" + column +
+      throw InputError(FileLinePrefix(path_, line) + "column '" + column +
                        "' appears twice: expected each column once");
     }
   }
   for (const char* required : {"unit_id", "slope_pct"}) {
     if (!seen.count(required)) {
-      throw InputError(Location(path_, line) + "missing column '" + required +
+      throw InputError(FileLinePrefix(path_, line) + "missing column '" + required +
                        "': expected a header with unit_id, slope_pct and terrain_id or " +
                        InlineColumnsHint());
     }
   }
   if (terrain_id_column_ < 0 && terrain_columns_.empty()) {
-    throw InputError(Location(path_, line) +
+    throw InputError(FileLinePrefix(path_, line) +
                      "missing column 'terrain_id': expected terrain_id or " + InlineColumnsHint());
   }
 }
@@ -146,8 +136,8 @@ bool UnitsReader::Next(TerrainUnit* unit) {
   const long line = static_cast<long>(lines_->get_file_line());
   const std::vector<std::string> fields = SplitCsvLine(text, path_, line);
   if (fields.size() != columns_.size()) {
-    throw InputError(Location(path_, line) + std::to_string(fields.size()) + " fields: expected " +
-                     std::to_string(columns_.size()) +
+    throw InputError(FileLinePrefix(path_, line) + std::to_string(fields.size()) +
+                     " fields: expected " + std::to_string(columns_.size()) +
                      ", one per header column (enclose a field holding a comma in double quotes)");
   }
   unit->line = line;
@@ -227,7 +217,7 @@ void UnitsReader::ParseInline(const std::vector<std::string>& fields, long line,
   try {
     Validate(terrain);
   } catch (const InputError& e) {
-    throw InputError(Location(path_, line) + "inline terrain of unit '" + unit->unit_id +
+    throw InputError(FileLinePrefix(path_, line) + "inline terrain of unit '" + unit->unit_id +
                      "': " + e.what());
   }
 }

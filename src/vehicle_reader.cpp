@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/data_paths.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
@@ -55,12 +56,6 @@ struct Layout {
   std::string bad_text;
 };
 
-std::string Trim(const std::string& s) {
-  const std::size_t begin = s.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos) return "";
-  return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
-}
-
 Layout ScanLayout(const std::string& text) {
   Layout layout;
   std::istringstream in(text);
@@ -70,15 +65,15 @@ Layout ScanLayout(const std::string& text) {
   long line = 0;
   while (std::getline(in, raw)) {
     ++line;
-    const std::string s = Trim(raw.substr(0, raw.find('#')));
+    const std::string s = TrimBlanks(raw.substr(0, raw.find('#')));
     if (s.empty()) continue;
     if (s.front() == '[' && s.back() == ']') {
       section = s.substr(1, s.size() - 2);
       prefix = section.empty() || section.back() != '.' ? section + "." : section;
       layout.sections.push_back({section, line});
     } else if (const std::size_t eq = s.find('='); eq != std::string::npos) {
-      const std::string key = Trim(s.substr(0, eq));
-      layout.entries.push_back({section, key, Trim(s.substr(eq + 1)), line});
+      const std::string key = TrimBlanks(s.substr(0, eq));
+      layout.entries.push_back({section, key, TrimBlanks(s.substr(eq + 1)), line});
       layout.option_names.push_back(prefix + key);
     } else if (layout.bad_line == 0) {
       layout.bad_line = line;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "terramob/csv_text.hpp"
 #include "terramob/terrain.hpp"
 
 namespace terramob {
@@ -54,11 +55,6 @@ class TerrainDatabase {
   std::map<std::string, std::size_t> index_;  ///< id -> position in records_
 };
 
-/// Splits one CSV line into fields (dialect above). Throws InputError naming
-/// `file`, `line` and the column number for an unterminated quoted field, a
-/// quote inside an unquoted field, or text after a closing quote.
-std::vector<std::string> SplitCsvLine(const std::string& text, const std::string& file, long line);
-
 /// Label of the pressure-sinkage form a validated terrain uses: "bekker"
 /// (T1), "keq" (T1', keq given), "keq (kc=0)" (T1', kc = 0 so keq = kphi)
 /// or "hard-surface" (T6).
@@ -67,10 +63,5 @@ std::string PressureSinkageLabel(const TerrainParams& terrain);
 /// The pressure-sinkage law of a validated terrain with its SPEC label, e.g.
 /// "p = (kc/b + kphi) z^n (SPEC T1)".
 std::string PressureSinkageLaw(const TerrainParams& terrain);
-
-/// `field` as a CSV field: unchanged, or in double quotes (quotes doubled)
-/// when it holds a comma, a quote, leading/trailing spaces or a line break.
-/// SplitCsvLine reads it back unchanged.
-std::string QuoteCsvField(const std::string& field);
 
 }  // namespace terramob

@@ -1,0 +1,89 @@
+#include "terramob/csv_text.hpp"
+
+#include <algorithm>
+
+#include "terramob/error.hpp"
+
+namespace terramob {
+namespace {
+
+[[noreturn]] void ThrowCsvError(const std::string& file, long line, std::size_t column,
+                                const std::string& problem) {
+  throw InputError(FileLinePrefix(file, line) + "column " + std::to_string(column) + ": " +
+                   problem +
+                   ": expected a field in double quotes (\"\" for a quote inside it) followed by "
+                   "a comma or the end of the line");
+}
+
+// Reads a quoted field starting at text[*pos] == '"'; leaves *pos after the
+// closing quote.
+std::string ReadQuotedField(const std::string& text, std::size_t* pos, const std::string& file,
+                            long line, std::size_t column) {
+  std::string field;
+  std::size_t i = *pos + 1;
+  while (true) {
+    if (i >= text.size()) ThrowCsvError(file, line, column, "unterminated quoted field");
+    if (text[i] == '"') {
+      if (i + 1 < text.size() && text[i + 1] == '"') {
+        field += '"';
+        i += 2;
+        continue;
+      }
+      *pos = i + 1;
+      return field;
+    }
+    field += text[i++];
+  }
+}
+
+}  // namespace
+
+std::string TrimBlanks(const std::string& text) {
+  const std::size_t begin = text.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return "";
+  const std::size_t end = text.find_last_not_of(" \t\r\n");
+  return text.substr(begin, end - begin + 1);
+}
+
+bool IsBlankLine(const std::string& text) {
+  return text.find_first_not_of(" \t\r") == std::string::npos;
+}
+
+std::string FileLinePrefix(const std::string& file, long line) {
+  return file + ":" + std::to_string(line) + ": ";
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& text, const std::string& file, long line) {
+  std::vector<std::string> fields;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t column = fields.size() + 1;
+    if (pos < text.size() && text[pos] == '"') {
+      fields.push_back(ReadQuotedField(text, &pos, file, line, column));
+      if (pos < text.size() && text[pos] != ',') {
+        ThrowCsvError(file, line, column, "text after the closing quote");
+      }
+    } else {
+      const std::size_t end = std::min(text.find(',', pos), text.size());
+      std::string field = text.substr(pos, end - pos);
+      if (field.find('"') != std::string::npos) {
+        ThrowCsvError(file, line, column, "a '\"' inside an unquoted field '" + field + "'");
+      }
+      fields.push_back(TrimBlanks(field));
+      pos = end;
+    }
+    if (pos >= text.size()) return fields;
+    ++pos;  // the comma
+  }
+}
+
+std::string QuoteCsvField(const std::string& field) {
+  const bool plain =
+      field.find_first_of(",\"\r\n") == std::string::npos && TrimBlanks(field) == field;
+  if (plain) return field;
+  std::string quoted = "\"";
+  for (const char ch : field) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+  return quoted + "\"";
+}
+
+}  // namespace terramob

@@ -18,14 +18,6 @@ namespace po = boost::program_options;
 namespace terramob::cli {
 namespace {
 
-// A non-negative decimal integer (program_options would wrap "-1" into 2^64 - 1).
-std::uint64_t ParseUnsigned(const std::string& text, const char* option) {
-  const bool digits = !text.empty() && text.size() <= 19 &&
-                      text.find_first_not_of("0123456789") == std::string::npos;
-  if (!digits) ThrowInputError("", 0, option, text, "a non-negative integer below 10^19");
-  return std::stoull(text);
-}
-
 int RunDoe(int argc, char** argv) {
   std::string design = "lhs", ranges_path, out_path, base_terrain, points_text, seed_text = "0";
   double slope_pct = 0.0;

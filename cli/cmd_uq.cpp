@@ -17,14 +17,6 @@ namespace po = boost::program_options;
 namespace terramob::cli {
 namespace {
 
-// A non-negative decimal integer (program_options would wrap "-1" into 2^64 - 1).
-std::uint64_t ParseUnsigned(const std::string& text, const char* option) {
-  const bool digits = !text.empty() && text.size() <= 19 &&
-                      text.find_first_not_of("0123456789") == std::string::npos;
-  if (!digits) ThrowInputError("", 0, option, text, "a non-negative integer below 10^19");
-  return std::stoull(text);
-}
-
 int RunUqCommand(int argc, char** argv) {
   std::string vehicle_path, units_path, uncertainty_path, out_path, samples_text, seed_text = "0";
   UqOptions uq;

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "terramob/data_paths.hpp"
+#include "terramob/error.hpp"
 
 namespace po = boost::program_options;
 
@@ -55,6 +56,13 @@ bool ParseCommandLine(int argc, char** argv, const po::options_description& opti
   }
   po::notify(*vm);
   return true;
+}
+
+std::uint64_t ParseUnsigned(const std::string& text, const char* option) {
+  const bool digits = !text.empty() && text.size() <= 19 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  if (!digits) ThrowInputError("", 0, option, text, "a non-negative integer below 10^19");
+  return std::stoull(text);
 }
 
 void PrintNotes(const std::vector<std::string>& notes) {

@@ -4,6 +4,7 @@
 // quadrature). Parsing only; the model lives in the library.
 
 #include <boost/program_options.hpp>
+#include <cstdint>
 #include <string>
 
 #include "terramob/terrain.hpp"
@@ -35,6 +36,10 @@ TerrainDatabase LoadTerrainDatabase(const ModelOptionValues& values);
 bool ParseCommandLine(int argc, char** argv,
                       const boost::program_options::options_description& options,
                       const std::string& usage, boost::program_options::variables_map* vm);
+
+/// A non-negative decimal integer option value (program_options would wrap
+/// "-1" into 2^64 - 1); throws InputError naming `option` otherwise.
+std::uint64_t ParseUnsigned(const std::string& text, const char* option);
 
 /// Prints the model's notes (plastic unloading, no rubber data, ...) on stderr.
 void PrintNotes(const std::vector<std::string>& notes);

@@ -7,6 +7,7 @@
 #include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
+#include "terramob/parameter_table.hpp"
 #include "terramob/terrain_columns.hpp"
 #include "terramob/terrain_db_reader.hpp"
 
@@ -18,11 +19,6 @@ constexpr double kMaxAbsSlopePct = 1000.0;  // as `drawbar --slope-pct`: (-1000,
 const std::vector<std::string>& RangesColumns() {
   static const std::vector<std::string> columns = {"parameter", "low", "high", "levels", "scale"};
   return columns;
-}
-
-std::string StripCarriageReturn(std::string text) {
-  if (!text.empty() && text.back() == '\r') text.pop_back();
-  return text;
 }
 
 // Column name -> field index; parameter, low and high required.
@@ -118,42 +114,9 @@ ParameterRange ParseRow(const std::vector<std::string>& fields,
 }  // namespace
 
 std::vector<ParameterRange> ReadRangesFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot be opened: expected a readable ranges CSV file");
-  std::string text;
-  long line = 0;
-  std::map<std::string, std::size_t> index;
-  std::vector<ParameterRange> ranges;
-  std::map<std::string, long> seen;  // parameter -> line
-  while (std::getline(in, text)) {
-    ++line;
-    text = StripCarriageReturn(text);
-    if (IsBlankLine(text)) continue;
-    if (index.empty()) {
-      index = ParseHeader(text, path, line);
-      continue;
-    }
-    const std::vector<std::string> fields = SplitCsvLine(text, path, line);
-    if (fields.size() != index.size()) {
-      throw InputError(FileLinePrefix(path, line) + std::to_string(fields.size()) +
-                       " fields: expected " + std::to_string(index.size()) +
-                       ", one per header column");
-    }
-    ParameterRange range = ParseRow(fields, index, path, line);
-    const auto [it, inserted] = seen.emplace(range.parameter, line);
-    if (!inserted) {
-      ThrowInputError(path, line, "parameter", range.parameter,
-                      "each parameter once (already at line " + std::to_string(it->second) + ")");
-    }
-    ranges.push_back(std::move(range));
-  }
-  if (in.bad()) throw InputError(path + ": read error: expected a readable ranges CSV file");
-  if (ranges.empty()) {
-    throw InputError(path +
-                     ": no parameter: expected the header parameter,low,high[,levels]"
-                     "[,scale] and one line per varied parameter");
-  }
-  return ranges;
+  return ReadParameterTable<ParameterRange>(
+      path, "ranges CSV file", ParseHeader, ParseRow,
+      "the header parameter,low,high[,levels][,scale] and one line per varied parameter");
 }
 
 }  // namespace terramob

@@ -7,6 +7,7 @@
 #include "terramob/doe.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
+#include "terramob/parameter_table.hpp"
 #include "terramob/terrain_columns.hpp"
 #include "terramob/terrain_db_reader.hpp"
 
@@ -79,42 +80,9 @@ const char* ToString(Distribution distribution) {
 }
 
 std::vector<ParameterUncertainty> ReadUncertaintyFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot be opened: expected a readable uncertainty CSV file");
-  std::string text;
-  long line = 0;
-  std::map<std::string, std::size_t> index;
-  std::vector<ParameterUncertainty> result;
-  std::map<std::string, long> seen;  // parameter -> line
-  while (std::getline(in, text)) {
-    ++line;
-    if (!text.empty() && text.back() == '\r') text.pop_back();
-    if (IsBlankLine(text)) continue;
-    if (index.empty()) {
-      index = ParseHeader(text, path, line);
-      continue;
-    }
-    const std::vector<std::string> fields = SplitCsvLine(text, path, line);
-    if (fields.size() != index.size()) {
-      throw InputError(FileLinePrefix(path, line) + std::to_string(fields.size()) +
-                       " fields: expected " + std::to_string(index.size()) +
-                       ", one per header column");
-    }
-    ParameterUncertainty u = ParseRow(fields, index, path, line);
-    const auto [it, inserted] = seen.emplace(u.parameter, line);
-    if (!inserted) {
-      ThrowInputError(path, line, "parameter", u.parameter,
-                      "each parameter once (already at line " + std::to_string(it->second) + ")");
-    }
-    result.push_back(std::move(u));
-  }
-  if (in.bad()) throw InputError(path + ": read error: expected a readable uncertainty CSV file");
-  if (result.empty()) {
-    throw InputError(path +
-                     ": no parameter: expected the header parameter,distribution,cv and "
-                     "one line per uncertain parameter");
-  }
-  return result;
+  return ReadParameterTable<ParameterUncertainty>(
+      path, "uncertainty CSV file", ParseHeader, ParseRow,
+      "the header parameter,distribution,cv and one line per uncertain parameter");
 }
 
 }  // namespace terramob

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "terramob/pressure_sinkage.hpp"
 #include "terramob/repetitive_loading.hpp"
@@ -88,6 +89,26 @@ TEST(Shear, JanosiHanamotoLimits) {
   EXPECT_NEAR(law.Stress(50e3, 10.0), s_max, 1e-9 * s_max);
   EXPECT_NEAR(law.Stress(50e3, 0.025), s_max * (1.0 - std::exp(-1.0)), 1e-9 * s_max);
   EXPECT_DOUBLE_EQ(law.Stress(50e3, -0.025), -law.Stress(50e3, 0.025));  // skid brakes
+}
+
+// 1 - exp(-x) against expm1 over the whole range a contact meets: exact
+// below the switch, within the 3 epsilon the header derives above it, no
+// jump at the switch itself.
+TEST(Shear, MobilisedFractionWithinThreeEpsilonOfExpm1) {
+  for (double x = 0.0; x < 60.0; x += 1.0 / 1024.0 + x * 1e-3) {
+    const double exact = -std::expm1(-x);
+    const double fast = MobilisedFraction(x);
+    if (x < kMobilisedExpm1Below) {
+      ASSERT_EQ(fast, exact) << "x = " << x;
+    } else {
+      ASSERT_LE(std::fabs(fast - exact), 3.0 * std::numeric_limits<double>::epsilon() * exact)
+          << "x = " << x;
+    }
+  }
+  const double below = std::nextafter(kMobilisedExpm1Below, 0.0);
+  EXPECT_NEAR(MobilisedFraction(kMobilisedExpm1Below), MobilisedFraction(below),
+              4.0 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(MobilisedFraction(1e3), 1.0);
 }
 
 TEST(Shear, TreadBlendsRubberAndSoil) {

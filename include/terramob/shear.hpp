@@ -5,6 +5,20 @@
 
 namespace terramob {
 
+/// Below this x the mobilised fraction uses expm1 (see MobilisedFraction).
+inline constexpr double kMobilisedExpm1Below = 0.5;
+
+/// Mobilised fraction 1 - exp(-x) of the shear strength, x = |j|/K >= 0
+/// (the factor of SPEC T3). Below kMobilisedExpm1Below, -expm1(-x) avoids
+/// the cancellation of 1 - exp(-x) at small x. Above it, exp(-x) <= 0.61 so
+/// 1 - exp(-x) loses at most a factor exp(-x)/(1 - exp(-x)) <= 1.55 of exp's
+/// rounding: a relative error below 3 epsilon, and it is computed in about
+/// half the time of expm1 (this line is the innermost one of every contact
+/// integral; docs/PERFORMANCE.md).
+inline double MobilisedFraction(double x) {
+  return x < kMobilisedExpm1Below ? -std::expm1(-x) : 1.0 - std::exp(-x);
+}
+
 /// Janosi-Hanamoto shear s = (c + p tan(phi)) (1 - exp(-|j|/K)) sign(j)
 /// (SPEC T3; Janosi and Hanamoto 1961). The sign follows the shear
 /// displacement so that a skidding wheel (j < 0) is braked.
@@ -12,7 +26,7 @@ namespace terramob {
 inline double JanosiHanamotoShear(double c_Pa, double tan_phi, double K_m, double p_Pa,
                                   double j_m) {
   const double s_max = c_Pa + p_Pa * tan_phi;
-  const double mobilised = -std::expm1(-std::fabs(j_m) / K_m);
+  const double mobilised = MobilisedFraction(std::fabs(j_m) / K_m);
   return std::copysign(s_max * mobilised, j_m);
 }
 

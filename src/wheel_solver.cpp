@@ -54,14 +54,18 @@ class VerticalBalance {
 
 /// Secant steps from a previous solution x0 with its slope dFz/dx, staying
 /// inside the mode's domain (lo, hi); Brent once the root is bracketed.
+/// x0 carried the previous load, so the first trial is its Newton step for
+/// the load change, x0 + dWz / slope (x0 itself if that leaves the domain).
 /// False when a step leaves the domain (the mode may have changed) or the
 /// search stalls: the caller then solves from scratch.
 template <typename F>
-bool WarmSolve(F& f, double x0, double slope, double lo, double hi, double f_tol,
-               int max_evaluations, RootResult* out) {
+bool WarmSolve(F& f, double x0, double slope, double load_change_N, double lo, double hi,
+               double f_tol, int max_evaluations, RootResult* out) {
   constexpr int kMaxSecantSteps = 4;
   if (!(x0 > lo && x0 < hi)) return false;
-  double xa = x0, fa = f(xa);
+  const double predicted = x0 + load_change_N / slope;
+  double xa = predicted > lo && predicted < hi ? predicted : x0;
+  double fa = f(xa);
   if (std::fabs(fa) <= f_tol) {
     *out = {xa, fa, 1, true};
     return true;
@@ -225,15 +229,22 @@ WheelResult WheelModel::Solve(double load_N, double slip, const RutState& rut,
   // since Fz is monotone in the unknown (no mode test needed).
   RootResult root;
   if (hint && hint->status == WheelStatus::kOk && hint->balance_slope > 0.0) {
+    const double load_change = load_N - hint->load_N;
+    // Converged at the first trial, a solve has no secant of its own: the
+    // hint's slope stays the estimate for the next warm start.
+    auto keep_slope = [&](WheelResult out) {
+      if (out.balance_slope == 0.0) out.balance_slope = hint->balance_slope;
+      return out;
+    };
     if (hint->mode == WheelMode::kRigid &&
-        WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, surface, z_rigid_max, f_tol,
-                  options_.max_evaluations, &root)) {
-      return FinishMode(load_N, slip, surface, root.x, 0.0, rigid, true);
+        WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, load_change, surface, z_rigid_max,
+                  f_tol, options_.max_evaluations, &root)) {
+      return keep_slope(FinishMode(load_N, slip, surface, root.x, 0.0, rigid, true));
     }
     if (hint->mode == WheelMode::kElastic && z_pg < hub_depth &&
-        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, 0.0, delta_hub, f_tol,
-                  options_.max_evaluations, &root)) {
-      return FinishMode(load_N, slip, surface, z_pg, root.x, elastic, true);
+        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, load_change, 0.0, delta_hub,
+                  f_tol, options_.max_evaluations, &root)) {
+      return keep_slope(FinishMode(load_N, slip, surface, z_pg, root.x, elastic, true));
     }
   }
 

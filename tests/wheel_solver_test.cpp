@@ -329,5 +329,28 @@ TEST(WheelSolverWarmStart, AHintFromTheOtherModeStillGivesTheRightMode) {
   EXPECT_NEAR(b.sinkage_m, rigid.sinkage_m, 1e-7);
 }
 
+// The first trial of a warm solve is the Newton step of the load change:
+// a small change is then met at once, where a trial at the old unknown
+// would miss it by the whole change (1e-4 Wz > the 1e-7 Wz tolerance). A
+// solve met at its first trial keeps the hint's slope for the next one.
+TEST(WheelSolverWarmStart, PredictsTheLoadChangeAndKeepsTheSlope) {
+  for (const TerrainParams& terrain : {testing::KrcCgsDry0605(), testing::KrcFgsWet0605()}) {
+    for (double load : {13922.0, 20000.0}) {  // rigid and elastic
+      const WheelModel model(terrain, testing::FedAlphaTire(), 0.4064);
+      const WheelResult previous = model.Solve(load, 0.30);
+      const WheelResult changed = model.Solve(load * 1.0001, 0.30, {}, &previous);
+      const WheelResult cold = model.Solve(load * 1.0001, 0.30);
+      ASSERT_EQ(changed.status, WheelStatus::kOk);
+      EXPECT_EQ(changed.mode, previous.mode);
+      EXPECT_EQ(changed.evaluations, 1) << terrain.id << " " << load;
+      EXPECT_NEAR(changed.sinkage_m, cold.sinkage_m, 1e-7);
+      EXPECT_NEAR(changed.deflection_m, cold.deflection_m, 1e-7);
+      EXPECT_EQ(changed.balance_slope, previous.balance_slope);
+      const WheelResult next = model.Solve(load * 1.01, 0.30, {}, &changed);
+      EXPECT_LT(next.evaluations, cold.evaluations) << terrain.id << " " << load;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace terramob

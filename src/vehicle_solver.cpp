@@ -16,6 +16,18 @@ constexpr double kFreeRollingTorqueTol = 1e-9;
 constexpr double kFreeRollingSlipTol = 1e-10;
 constexpr int kFreeRollingMaxEvaluations = 60;
 
+// A previous state's V3 residual slope dg/dDP is used for the first step
+// only inside this range: g = DP(loads(DP)) - DP has slope -1 plus the load
+// transfer's effect (-0.97 to -0.99 for the FED-Alpha); outside it the
+// first step is the fixed-point step (slope -1).
+constexpr double kResidualSlopeMin = -2.0;
+constexpr double kResidualSlopeMax = -0.5;
+
+double FirstStepSlope(const VehicleState* previous) {
+  const double slope = previous ? previous->residual_slope : 0.0;
+  return slope >= kResidualSlopeMin && slope <= kResidualSlopeMax ? slope : -1.0;
+}
+
 VehicleStatus FromWheel(WheelStatus status) {
   switch (status) {
     case WheelStatus::kOk:
@@ -189,22 +201,31 @@ VehicleState VehicleModel::Solve(double slip, double slope_rad, double drawbar_g
   auto converged = [&](double g) {
     return std::fabs(g) <= tol && (!sinkage_coupled || sinkage_change <= 1e-9);
   };
-  // V3 by the secant method on g, started with one fixed-point step.
+  // V3 by the secant method on g, started with a Newton step on the previous
+  // state's residual slope (the fixed-point step dp + g without one).
+  double slope = FirstStepSlope(previous);
+  bool slope_measured = false;
   double dp0 = drawbar_guess_N, g0 = residual(dp0);
   bool done = converged(g0);
-  double dp1 = dp0 + g0;
+  double dp1 = dp0 - g0 / slope;
   while (!done && state.iterations < options_.max_iterations) {
     const double g1 = residual(dp1);
+    const double denominator = g1 - g0;
+    if (denominator != 0.0 && std::isfinite(denominator / (dp1 - dp0))) {
+      slope = denominator / (dp1 - dp0);
+      slope_measured = true;
+    }
     if (converged(g1)) {
       done = true;
       break;
     }
-    const double denominator = g1 - g0;
-    const double next = denominator != 0.0 ? dp1 - g1 * (dp1 - dp0) / denominator : dp1 + g1;
+    const double next = slope_measured ? dp1 - g1 / slope : dp1 + g1;
     dp0 = dp1;
     g0 = g1;
     dp1 = std::isfinite(next) ? next : dp1 + g1;
   }
+  // Met at the first residual, the solve keeps the previous state's slope.
+  state.residual_slope = slope_measured ? slope : (previous ? previous->residual_slope : 0.0);
   if (lift_off) {
     state.status = VehicleStatus::kAxleLiftOff;
   } else if (!done && state.status == VehicleStatus::kOk) {

@@ -190,5 +190,29 @@ TEST(VehicleSolverWarmStart, PreviousStateDoesNotChangeTheAnswer) {
   EXPECT_NEAR(warm.rut_depth_m, cold.rut_depth_m, 1e-6);
 }
 
+// The residual slope dg/dDP is -1 plus the load transfer's effect; a warm
+// state's slope makes the first V3 step a Newton step, which needs fewer
+// iterations than the fixed-point step (slope -1) from the same state.
+TEST(VehicleSolverWarmStart, ResidualSlopeStartsV3WithANewtonStep) {
+  const VehicleModel model(
+      ReadVehicleFile(std::string(TERRAMOB_SOURCE_DIR) + "/vehicles/fed_alpha.ini"),
+      TerrainDatabase::LoadDirectory(std::string(TERRAMOB_SOURCE_DIR) + "/terrain_db")
+          .Find("krc_cgs_dry_2018_06_05"));
+  const VehicleState level = model.Solve(0.9, 0.0);
+  ASSERT_EQ(level.status, VehicleStatus::kOk);
+  EXPECT_GT(level.residual_slope, -1.0);
+  EXPECT_LT(level.residual_slope, -0.9);
+  VehicleState without_slope = level;
+  without_slope.residual_slope = 0.0;
+  const double alpha = 10.0 * M_PI / 180.0;
+  const double guess = level.drawbar_N - level.weight_N * std::sin(alpha);
+  const VehicleState newton = model.Solve(0.9, alpha, guess, &level);
+  const VehicleState fixed_point = model.Solve(0.9, alpha, guess, &without_slope);
+  ASSERT_EQ(newton.status, VehicleStatus::kOk);
+  EXPECT_LT(newton.iterations, fixed_point.iterations);
+  EXPECT_NEAR(newton.DrawbarCoeff(), fixed_point.DrawbarCoeff(), 2e-6);  // two V3 tolerances
+  EXPECT_NEAR(newton.residual_slope, level.residual_slope, 0.05);
+}
+
 }  // namespace
 }  // namespace terramob

@@ -46,6 +46,9 @@ struct VehicleState {
   std::vector<AxleState> axles;
   VehicleStatus status = VehicleStatus::kOk;
   int iterations = 0;  ///< V3 iterations used
+  /// [-] dg/dDP of the V3 residual g(DP) = DP delivered - DP at the solution
+  /// (the last secant), for warm starts; 0 when unknown.
+  double residual_slope = 0.0;
 
   double DrawbarCoeff() const { return drawbar_N / weight_N; }
   double ThrustCoeff() const { return thrust_N / weight_N; }
@@ -62,7 +65,8 @@ class VehicleModel {
   /// V3: the equilibrium at slip i on slope alpha, DP iterated with the axle
   /// loads. `drawbar_guess_N` starts the iteration (e.g. the previous slip's
   /// DP); `previous` (optional), a state at a nearby slip or slope, warm-starts
-  /// the wheel solves. Neither changes the answer beyond the tolerances.
+  /// the wheel solves and, with its residual slope, the first V3 step.
+  /// Neither changes the answer beyond the tolerances.
   VehicleState Solve(double slip, double slope_rad, double drawbar_guess_N = 0.0,
                      const VehicleState* previous = nullptr) const;
 

@@ -171,17 +171,8 @@ TEST(SlipList, RangesAndLists) {
   EXPECT_THROW(MakeSlipRange(0.5, 0.1, 0.1), InputError);
 }
 
-}  // namespace
-}  // namespace terramob
-
-namespace terramob {
-namespace {
-
 TEST(VehicleSolverWarmStart, PreviousStateDoesNotChangeTheAnswer) {
-  const VehicleModel model(
-      ReadVehicleFile(std::string(TERRAMOB_SOURCE_DIR) + "/vehicles/fed_alpha.ini"),
-      TerrainDatabase::LoadDirectory(std::string(TERRAMOB_SOURCE_DIR) + "/terrain_db")
-          .Find("krc_fgs_wet_2018_06_05"));
+  const VehicleModel model(FedAlpha(), Db().Find("krc_fgs_wet_2018_06_05"));
   const VehicleState previous = model.Solve(0.30, 0.0);
   const VehicleState cold = model.Solve(0.31, 0.0);
   const VehicleState warm = model.Solve(0.31, 0.0, previous.drawbar_N, &previous);
@@ -194,10 +185,7 @@ TEST(VehicleSolverWarmStart, PreviousStateDoesNotChangeTheAnswer) {
 // state's slope makes the first V3 step a Newton step, which needs fewer
 // iterations than the fixed-point step (slope -1) from the same state.
 TEST(VehicleSolverWarmStart, ResidualSlopeStartsV3WithANewtonStep) {
-  const VehicleModel model(
-      ReadVehicleFile(std::string(TERRAMOB_SOURCE_DIR) + "/vehicles/fed_alpha.ini"),
-      TerrainDatabase::LoadDirectory(std::string(TERRAMOB_SOURCE_DIR) + "/terrain_db")
-          .Find("krc_cgs_dry_2018_06_05"));
+  const VehicleModel model(FedAlpha(), Db().Find("krc_cgs_dry_2018_06_05"));
   const VehicleState level = model.Solve(0.9, 0.0);
   ASSERT_EQ(level.status, VehicleStatus::kOk);
   EXPECT_GT(level.residual_slope, -1.0);

@@ -1,6 +1,7 @@
 #include "terramob/csv_text.hpp"
 
 #include <algorithm>
+#include <set>
 
 #include "terramob/error.hpp"
 
@@ -84,6 +85,47 @@ std::string QuoteCsvField(const std::string& field) {
   std::string quoted = "\"";
   for (const char ch : field) quoted += ch == '"' ? std::string("\"\"") : std::string(1, ch);
   return quoted + "\"";
+}
+
+void CheckHeaderColumns(const std::vector<std::string>& names,
+                        const std::function<bool(const std::string&)>& known,
+                        const std::vector<std::string>& required, const std::string& known_expected,
+                        const std::string& required_expected, const std::string& file, long line) {
+  std::set<std::string> seen;
+  for (const std::string& name : names) {
+    if (!known(name)) {
+      throw InputError(FileLinePrefix(file, line) + "unknown column '" + name + "': expected " +
+                       known_expected);
+    }
+    if (!seen.insert(name).second) {
+      throw InputError(FileLinePrefix(file, line) + "column '" + name +
+                       "' appears twice: expected each column once");
+    }
+  }
+  for (const std::string& column : required) {
+    if (!seen.count(column)) {
+      throw InputError(FileLinePrefix(file, line) + "missing column '" + column + "': expected " +
+                       required_expected);
+    }
+  }
+}
+
+std::map<std::string, std::size_t> IndexHeaderLine(const std::string& text,
+                                                   const std::vector<std::string>& columns,
+                                                   const std::vector<std::string>& required,
+                                                   const std::string& known_expected,
+                                                   const std::string& required_expected,
+                                                   const std::string& file, long line) {
+  const std::vector<std::string> names = SplitCsvLine(text, file, line);
+  CheckHeaderColumns(
+      names,
+      [&](const std::string& name) {
+        return std::find(columns.begin(), columns.end(), name) != columns.end();
+      },
+      required, known_expected, required_expected, file, line);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t k = 0; k < names.size(); ++k) index.emplace(names[k], k);
+  return index;
 }
 
 }  // namespace terramob

@@ -1,7 +1,6 @@
 #include "terramob/points_reader.hpp"
 
 #include <cmath>
-#include <set>
 
 #include "terramob/csv_text.hpp"
 #include "terramob/doe.hpp"
@@ -44,25 +43,16 @@ bool ReadLine(std::ifstream* in, const std::string& path, std::string* text) {
 
 PointsLayout::PointsLayout(std::vector<std::string> columns, const std::string& file, long line)
     : columns_(std::move(columns)) {
-  std::set<std::string> seen;
+  CheckHeaderColumns(
+      columns_,
+      [](const std::string& name) {
+        return name == kPointIdColumn || name == kSlopeColumn || IsTerrainColumn(name);
+      },
+      {kPointIdColumn, kSlopeColumn}, KnownColumns(),
+      "a header with point_id, slope_pct and terrain columns", file, line);
   for (std::size_t k = 0; k < columns_.size(); ++k) {
-    const std::string& name = columns_[k];
-    if (name != kPointIdColumn && name != kSlopeColumn && !IsTerrainColumn(name)) {
-      throw InputError(FileLinePrefix(file, line) + "unknown column '" + name + "': expected " +
-                       KnownColumns());
-    }
-    if (!seen.insert(name).second) {
-      throw InputError(FileLinePrefix(file, line) + "column '" + name +
-                       "' appears twice: expected each column once");
-    }
-    if (name == kPointIdColumn) point_id_index_ = k;
-    if (name == kSlopeColumn) slope_index_ = k;
-  }
-  for (const char* required : {kPointIdColumn, kSlopeColumn}) {
-    if (!seen.count(required)) {
-      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
-                       "': expected a header with point_id, slope_pct and terrain columns");
-    }
+    if (columns_[k] == kPointIdColumn) point_id_index_ = k;
+    if (columns_[k] == kSlopeColumn) slope_index_ = k;
   }
 }
 

@@ -24,27 +24,9 @@ const std::vector<std::string>& RangesColumns() {
 // Column name -> field index; parameter, low and high required.
 std::map<std::string, std::size_t> ParseHeader(const std::string& text, const std::string& file,
                                                long line) {
-  const std::vector<std::string> names = SplitCsvLine(text, file, line);
-  std::map<std::string, std::size_t> index;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    bool known = false;
-    for (const std::string& column : RangesColumns()) known = known || column == names[k];
-    if (!known) {
-      throw InputError(FileLinePrefix(file, line) + "unknown column '" + names[k] +
-                       "': expected parameter, low, high and optionally levels, scale");
-    }
-    if (!index.emplace(names[k], k).second) {
-      throw InputError(FileLinePrefix(file, line) + "column '" + names[k] +
-                       "' appears twice: expected each column once");
-    }
-  }
-  for (const char* required : {"parameter", "low", "high"}) {
-    if (!index.count(required)) {
-      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
-                       "': expected the header parameter,low,high[,levels][,scale]");
-    }
-  }
-  return index;
+  return IndexHeaderLine(text, RangesColumns(), {"parameter", "low", "high"},
+                         "parameter, low, high and optionally levels, scale",
+                         "the header parameter,low,high[,levels][,scale]", file, line);
 }
 
 double ParseBound(const std::string& text, const char* column, const std::string& file, long line) {

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
-#include <set>
 #include <utility>
 
 #include "terramob/csv_text.hpp"
@@ -32,27 +31,12 @@ constexpr std::size_t kNearestIdsListed = 5;
 // `id` and `source` present.
 std::vector<std::string> ParseHeader(const std::string& text, const std::string& file, long line) {
   std::vector<std::string> columns = SplitCsvLine(text, file, line);
-  std::set<std::string> seen;
-  for (std::string& column : columns) {
-    column = TrimBlanks(column);
-    if (!IsTerrainColumn(column)) {
-      std::string known;
-      for (const auto& name : TerrainTextColumns()) known += (known.empty() ? "" : ", ") + name;
-      for (const auto& name : TerrainNumericColumns()) known += ", " + name;
-      throw InputError(FileLinePrefix(file, line) + "unknown column '" + column +
-                       "': expected a terrain column (" + known + ")");
-    }
-    if (!seen.insert(column).second) {
-      throw InputError(FileLinePrefix(file, line) + "column '" + column +
-                       "' appears twice: expected each column once");
-    }
-  }
-  for (const char* required : {"id", "source"}) {
-    if (!seen.count(required)) {
-      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
-                       "': expected a header with at least the columns id and source");
-    }
-  }
+  for (std::string& column : columns) column = TrimBlanks(column);
+  std::string known;
+  for (const auto& name : TerrainTextColumns()) known += (known.empty() ? "" : ", ") + name;
+  for (const auto& name : TerrainNumericColumns()) known += ", " + name;
+  CheckHeaderColumns(columns, IsTerrainColumn, {"id", "source"}, "a terrain column (" + known + ")",
+                     "a header with at least the columns id and source", file, line);
   return columns;
 }
 

@@ -22,27 +22,9 @@ const std::vector<std::string>& UncertaintyColumns() {
 // Column name -> field index; all three columns required.
 std::map<std::string, std::size_t> ParseHeader(const std::string& text, const std::string& file,
                                                long line) {
-  const std::vector<std::string> names = SplitCsvLine(text, file, line);
-  std::map<std::string, std::size_t> index;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    bool known = false;
-    for (const std::string& column : UncertaintyColumns()) known = known || column == names[k];
-    if (!known) {
-      throw InputError(FileLinePrefix(file, line) + "unknown column '" + names[k] +
-                       "': expected parameter, distribution, cv");
-    }
-    if (!index.emplace(names[k], k).second) {
-      throw InputError(FileLinePrefix(file, line) + "column '" + names[k] +
-                       "' appears twice: expected each column once");
-    }
-  }
-  for (const std::string& required : UncertaintyColumns()) {
-    if (!index.count(required)) {
-      throw InputError(FileLinePrefix(file, line) + "missing column '" + required +
-                       "': expected the header parameter,distribution,cv");
-    }
-  }
-  return index;
+  return IndexHeaderLine(text, UncertaintyColumns(), UncertaintyColumns(),
+                         "parameter, distribution, cv", "the header parameter,distribution,cv",
+                         file, line);
 }
 
 Distribution ParseDistribution(const std::string& text, const std::string& file, long line) {

@@ -9,9 +9,9 @@
 #include <libfccp/csv.h>
 #pragma GCC diagnostic pop
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <set>
 
 #include "terramob/csv_text.hpp"
 #include "terramob/error.hpp"
@@ -23,13 +23,6 @@ namespace {
 
 // [%] |slope_pct| bound: 1000 % = 84.3 deg (the bound of the go_nogo layer).
 constexpr double kMaxSlopePct = 1000.0;
-
-bool IsNumericTerrainColumn(const std::string& column) {
-  for (const std::string& name : TerrainNumericColumns()) {
-    if (name == column) return true;
-  }
-  return false;
-}
 
 std::string JoinColumns(const std::vector<std::string>& names) {
   std::string list;
@@ -91,10 +84,17 @@ UnitsReader::~UnitsReader() = default;
 
 void UnitsReader::ParseHeader(const std::string& text, long line) {
   columns_ = SplitCsvLine(text, path_, line);
-  std::set<std::string> seen;
+  for (std::string& column : columns_) column = TrimBlanks(column);
+  const std::vector<std::string> named = UnitsFileColumns();  // includes the terrain columns
+  CheckHeaderColumns(
+      columns_,
+      [&](const std::string& column) {
+        return std::find(named.begin(), named.end(), column) != named.end();
+      },
+      {"unit_id", "slope_pct"}, "one of " + JoinColumns(named),
+      "a header with unit_id, slope_pct and terrain_id or " + InlineColumnsHint(), path_, line);
   for (std::size_t k = 0; k < columns_.size(); ++k) {
-    std::string& column = columns_[k];
-    column = TrimBlanks(column);
+    const std::string& column = columns_[k];
     const int position = static_cast<int>(k);
     if (column == "unit_id") {
       unit_id_column_ = position;
@@ -106,22 +106,8 @@ void UnitsReader::ParseHeader(const std::string& text, long line) {
       description_column_ = position;
     } else if (column == "area_km2") {
       area_column_ = position;
-    } else if (IsNumericTerrainColumn(column)) {
-      terrain_columns_.push_back(k);
     } else {
-      throw InputError(FileLinePrefix(path_, line) + "unknown column '" + column +
-                       "': expected one of " + JoinColumns(UnitsFileColumns()));
-    }
-    if (!seen.insert(column).second) {
-      throw InputError(FileLinePrefix(path_, line) + "column '" + column +
-                       "' appears twice: expected each column once");
-    }
-  }
-  for (const char* required : {"unit_id", "slope_pct"}) {
-    if (!seen.count(required)) {
-      throw InputError(FileLinePrefix(path_, line) + "missing column '" + required +
-                       "': expected a header with unit_id, slope_pct and terrain_id or " +
-                       InlineColumnsHint());
+      terrain_columns_.push_back(k);
     }
   }
   if (terrain_id_column_ < 0 && terrain_columns_.empty()) {

@@ -241,6 +241,33 @@ TEST(CsvLine, ErrorsNameFileLineAndColumn) {
               ThrowsMessage<InputError>(HasSubstr("column 1: text after the closing quote")));
 }
 
+// The header check every reader shares: field indices, and the three
+// messages with file, line and the column named.
+TEST(CsvHeader, IndexesKnownColumnsAndNamesEachProblem) {
+  const std::vector<std::string> columns = {"parameter", "low", "high", "scale"};
+  const auto index =
+      IndexHeaderLine("high,parameter,low", columns, {"parameter", "low"},
+                      "parameter, low, high, scale", "parameter and low", "r.csv", 1);
+  EXPECT_EQ(index.at("high"), 0u);
+  EXPECT_EQ(index.at("parameter"), 1u);
+  EXPECT_EQ(index.at("low"), 2u);
+  EXPECT_EQ(index.count("scale"), 0u);
+  auto header = [&](const char* text) {
+    return [=] {
+      IndexHeaderLine(text, columns, {"parameter", "low"}, "parameter, low, high, scale",
+                      "parameter and low", "r.csv", 3);
+    };
+  };
+  EXPECT_THAT(header("parameter,low,hi"),
+              ThrowsMessage<InputError>(
+                  HasSubstr("r.csv:3: unknown column 'hi': expected parameter, low, high, scale")));
+  EXPECT_THAT(header("parameter,low,low"),
+              ThrowsMessage<InputError>(HasSubstr("r.csv:3: column 'low' appears twice")));
+  EXPECT_THAT(header("parameter,high"),
+              ThrowsMessage<InputError>(
+                  HasSubstr("r.csv:3: missing column 'low': expected parameter and low")));
+}
+
 TEST(CsvLine, QuoteCsvFieldRoundTrips) {
   for (const std::string field : {"plain", "a,b", "say \"hi\"", " padded ", "", "x\"", ","}) {
     const std::vector<std::string> back = SplitCsvLine(QuoteCsvField(field), "f", 1);

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "support/bad_file.hpp"
 #include "support/fixtures.hpp"
 #include "support/run_cli.hpp"
 #include "terramob/error.hpp"
@@ -251,44 +252,26 @@ TEST(RangesReader, ReadsTheColumnsAndDefaults) {
   EXPECT_EQ(ranges[2].line, 4);
 }
 
-struct BadRangesCase {
-  const char* file;
-  std::vector<std::string> message_parts;
-};
-
-// Test names in ctest show the file, not the bytes of the struct.
-void PrintTo(const BadRangesCase& c, std::ostream* os) { *os << c.file; }
-
-class BadRanges : public ::testing::TestWithParam<BadRangesCase> {};
+class BadRanges : public ::testing::TestWithParam<testing::BadFileCase> {};
 
 TEST_P(BadRanges, NameFileLineColumnAndValue) {
-  const std::string path = kData + GetParam().file;
-  try {
-    ReadRangesFile(path);
-    FAIL() << "no error for " << path;
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(GetParam().file));
-    for (const std::string& part : GetParam().message_parts) EXPECT_THAT(e.what(), HasSubstr(part));
-  }
+  testing::ExpectBadFile(kData + GetParam().file, GetParam(),
+                         [](const std::string& path) { ReadRangesFile(path); });
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Files, BadRanges,
-    ::testing::Values(BadRangesCase{"ranges_bad_unknown_parameter.csv",
-                                    {":3:", "'parameter'", "'friction'"}},
-                      BadRangesCase{"ranges_bad_low_above_high.csv", {":2:", "'high'", "'28'"}},
-                      BadRangesCase{"ranges_bad_log_low.csv", {":2:", "'low'", "log"}},
-                      BadRangesCase{"ranges_bad_levels.csv", {":2:", "'levels'", "'2.5'"}},
-                      BadRangesCase{"ranges_bad_scale.csv", {":2:", "'scale'", "'exp'"}},
-                      BadRangesCase{"ranges_bad_duplicate.csv", {":4:", "'phi_deg'", "line 2"}},
-                      BadRangesCase{"ranges_bad_not_a_number.csv", {":2:", "'high'", "'two'"}},
-                      BadRangesCase{"no_such_ranges.csv", {"cannot be opened"}}),
-    [](const ::testing::TestParamInfo<BadRangesCase>& param_info) {
-      std::string name = param_info.param.file;
-      name = name.substr(0, name.find('.'));
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+    ::testing::Values(
+        testing::BadFileCase{"ranges_bad_unknown_parameter.csv",
+                             {":3:", "'parameter'", "'friction'"}},
+        testing::BadFileCase{"ranges_bad_low_above_high.csv", {":2:", "'high'", "'28'"}},
+        testing::BadFileCase{"ranges_bad_log_low.csv", {":2:", "'low'", "log"}},
+        testing::BadFileCase{"ranges_bad_levels.csv", {":2:", "'levels'", "'2.5'"}},
+        testing::BadFileCase{"ranges_bad_scale.csv", {":2:", "'scale'", "'exp'"}},
+        testing::BadFileCase{"ranges_bad_duplicate.csv", {":4:", "'phi_deg'", "line 2"}},
+        testing::BadFileCase{"ranges_bad_not_a_number.csv", {":2:", "'high'", "'two'"}},
+        testing::BadFileCase{"no_such_ranges.csv", {"cannot be opened"}}),
+    testing::BadFileTestName);
 
 TEST(TerrainFileValues, RecoverTheDatabaseText) {
   const auto values = TerrainFileValues(testing::KrcCgsDry0605());
@@ -380,43 +363,26 @@ TEST(PointsReader, AcceptsASubsetOfColumnsAndSkipsBlankLines) {
   EXPECT_NEAR(*points[0].terrain.kphi, 1515.04e3, 1e-9);
 }
 
-struct BadPointsCase {
-  const char* file;
-  std::vector<std::string> message_parts;
-};
-
-// Test names in ctest show the file, not the bytes of the struct.
-void PrintTo(const BadPointsCase& c, std::ostream* os) { *os << c.file; }
-
-class BadPoints : public ::testing::TestWithParam<BadPointsCase> {};
+class BadPoints : public ::testing::TestWithParam<testing::BadFileCase> {};
 
 TEST_P(BadPoints, NameFileLineColumnAndValue) {
-  const std::string path = kData + GetParam().file;
-  try {
+  testing::ExpectBadFile(kData + GetParam().file, GetParam(), [](const std::string& path) {
     PointsReader reader(path);
     PointLine line;
     while (reader.Next(&line)) ParsePointRow(reader.layout(), line.text, path, line.line);
-    FAIL() << "no error for " << path;
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(GetParam().file));
-    for (const std::string& part : GetParam().message_parts) EXPECT_THAT(e.what(), HasSubstr(part));
-  }
+  });
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Files, BadPoints,
-    ::testing::Values(BadPointsCase{"points_bad_phi.csv", {":3:", "'phi_deg'", "'61'", "[0, 60)"}},
-                      BadPointsCase{"points_bad_number.csv", {":3:", "'K_cm'", "'2.5x'"}},
-                      BadPointsCase{"points_bad_fields.csv", {":3:", "7 fields", "expected 8"}},
-                      BadPointsCase{"points_bad_slope.csv", {":2:", "'slope_pct'", "''"}},
-                      BadPointsCase{"points_bad_unknown_column.csv", {":1:", "'cohesion'"}},
-                      BadPointsCase{"points_bad_no_slope.csv", {":1:", "'slope_pct'"}}),
-    [](const ::testing::TestParamInfo<BadPointsCase>& param_info) {
-      std::string name = param_info.param.file;
-      name = name.substr(0, name.find('.'));
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+    ::testing::Values(
+        testing::BadFileCase{"points_bad_phi.csv", {":3:", "'phi_deg'", "'61'", "[0, 60)"}},
+        testing::BadFileCase{"points_bad_number.csv", {":3:", "'K_cm'", "'2.5x'"}},
+        testing::BadFileCase{"points_bad_fields.csv", {":3:", "7 fields", "expected 8"}},
+        testing::BadFileCase{"points_bad_slope.csv", {":2:", "'slope_pct'", "''"}},
+        testing::BadFileCase{"points_bad_unknown_column.csv", {":1:", "'cohesion'"}},
+        testing::BadFileCase{"points_bad_no_slope.csv", {":1:", "'slope_pct'"}}),
+    testing::BadFileTestName);
 
 TEST(CliDoe, SameSeedSameFileByteForByte) {
   const std::string a = ::testing::TempDir() + "doe_a.csv", b = ::testing::TempDir() + "doe_b.csv";

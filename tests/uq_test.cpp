@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "support/bad_file.hpp"
 #include "support/fixtures.hpp"
 #include "support/run_cli.hpp"
 #include "terramob/error.hpp"
@@ -320,41 +321,23 @@ TEST(UncertaintyReader, ReadsTheColumns) {
   EXPECT_EQ(u[3].line, 5);
 }
 
-struct BadUncertaintyCase {
-  const char* file;
-  std::vector<std::string> message_parts;
-};
-
-// Test names in ctest show the file, not the bytes of the struct.
-void PrintTo(const BadUncertaintyCase& c, std::ostream* os) { *os << c.file; }
-
-class BadUncertainty : public ::testing::TestWithParam<BadUncertaintyCase> {};
+class BadUncertainty : public ::testing::TestWithParam<testing::BadFileCase> {};
 
 TEST_P(BadUncertainty, NameFileLineColumnAndValue) {
-  try {
-    ReadUncertaintyFile(kData + GetParam().file);
-    FAIL() << "no error for " << GetParam().file;
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr(GetParam().file));
-    for (const std::string& part : GetParam().message_parts) EXPECT_THAT(e.what(), HasSubstr(part));
-  }
+  testing::ExpectBadFile(kData + GetParam().file, GetParam(),
+                         [](const std::string& path) { ReadUncertaintyFile(path); });
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Files, BadUncertainty,
     ::testing::Values(
-        BadUncertaintyCase{"uncertainty_bad_distribution.csv",
-                           {":2:", "'distribution'", "'uniform'"}},
-        BadUncertaintyCase{"uncertainty_bad_cv.csv", {":3:", "'cv'", "'-0.2'"}},
-        BadUncertaintyCase{"uncertainty_bad_parameter.csv", {":2:", "'parameter'", "'cohesion'"}},
-        BadUncertaintyCase{"uncertainty_bad_duplicate.csv", {":3:", "'slope_pct'", "line 2"}},
-        BadUncertaintyCase{"uncertainty_bad_header.csv", {":1:", "'sd'"}}),
-    [](const ::testing::TestParamInfo<BadUncertaintyCase>& param_info) {
-      std::string name = param_info.param.file;
-      name = name.substr(0, name.find('.'));
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+        testing::BadFileCase{"uncertainty_bad_distribution.csv",
+                             {":2:", "'distribution'", "'uniform'"}},
+        testing::BadFileCase{"uncertainty_bad_cv.csv", {":3:", "'cv'", "'-0.2'"}},
+        testing::BadFileCase{"uncertainty_bad_parameter.csv", {":2:", "'parameter'", "'cohesion'"}},
+        testing::BadFileCase{"uncertainty_bad_duplicate.csv", {":3:", "'slope_pct'", "line 2"}},
+        testing::BadFileCase{"uncertainty_bad_header.csv", {":1:", "'sd'"}}),
+    testing::BadFileTestName);
 
 TEST(CliUq, SameSeedSameFileWhateverTheThreads) {
   const std::string base =

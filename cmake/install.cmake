@@ -20,6 +20,8 @@ install(TARGETS terramob_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/include/terramob DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/terrain_db ${PROJECT_SOURCE_DIR}/vehicles
   DESTINATION ${CMAKE_INSTALL_DATADIR}/terramob)
+# The measured ranges `terramob report` reads by default (--measured).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports/data DESTINATION ${CMAKE_INSTALL_DATADIR}/terramob/reports)
 
 install(EXPORT terramobTargets NAMESPACE terramob:: DESTINATION ${TERRAMOB_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/terramobConfig.cmake.in

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include "terramob/error.hpp"
 #include "terramob/go_nogo.hpp"
 #include "terramob/gradeability.hpp"
+#include "terramob/points_reader.hpp"
 #include "terramob/points_writer.hpp"
 #include "terramob/ranges_reader.hpp"
 #include "terramob/vehicle_reader.hpp"
@@ -131,6 +133,53 @@ TEST(EvaluateBatchPoint, AnImmobilisedVehicleLeavesTheNumbersEmptyAndNamesThePar
   EXPECT_FALSE(b.go_rule);
   const Point point{"soft", soft, 0.0, {"soft", "0"}};
   EXPECT_THAT(FormatBatchRow(point, b), StartsWith("soft,0,,,,,,,,NOGO,NOGO,slip20:immobilised"));
+}
+
+// A wide Sobol design (tests/data/ranges_wide.csv: n 0.3-1.6, kc, kphi, c,
+// K and Au over one to two decades, phi 15-45 deg, k0 0-300 MN/m^3, slope
+// -30..70 %): every point gets a status, every number written is finite,
+// and both mobile and immobilised points occur.
+TEST(EvaluateBatchPoint, AWideDesignGivesAStatusAndFiniteNumbersEverywhere) {
+  const std::string path = TempPath("wide.csv");
+  {
+    std::ofstream out(path, std::ios::binary);
+    DesignOptions options;
+    options.kind = DesignKind::kSobol;
+    options.points = 512;
+    WriteDoePoints(out, ReadRangesFile(kSource + "/tests/data/ranges_wide.csv"), options,
+                   MakeDoeBase(testing::KrcCgsDry0605(), 0.0));
+  }
+  const VehicleParams vehicle = ReadVehicleFile(kVehicle);
+  PointsReader reader(path);
+  PointLine line;
+  int ok = 0, immobilised = 0;
+  while (reader.Next(&line)) {
+    const Point p = ParsePointRow(reader.layout(), line.text, path, line.line);
+    const BatchOutcome b = EvaluateBatchPoint(vehicle, {}, p.terrain, p.slope_pct);
+    for (const auto& value :
+         {b.dp_coeff_20, b.dp_coeff_90, b.thrust_coeff_90, b.resistance_coeff_90, b.rut_depth_90_m,
+          b.grade_rule_90_pct, b.grade_equilibrium_pct}) {
+      if (value) {
+        ASSERT_TRUE(std::isfinite(*value)) << line.text;
+      } else {
+        ASSERT_NE(b.status, "ok") << line.text;
+      }
+    }
+    ASSERT_FALSE(b.status.empty());
+    ok += b.status == "ok";
+    immobilised += b.status.find("immobilised") != std::string::npos;
+    if (b.status == "ok") {
+      EXPECT_GE(*b.rut_depth_90_m, 0.0);
+      EXPECT_LT(std::fabs(*b.dp_coeff_90), 1.0) << line.text;
+    }
+    if (!b.dp_coeff_90) {  // no mobile level state: NOGO by both verdicts
+      EXPECT_FALSE(b.go_rule) << line.text;
+      EXPECT_FALSE(b.go_equilibrium) << line.text;
+    }
+  }
+  std::remove(path.c_str());
+  EXPECT_GT(ok, 100);
+  EXPECT_GT(immobilised, 10);
 }
 
 TEST(RunBatch, OutputDoesNotDependOnThreadsOrChunksAndKeepsInputOrder) {

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "support/temp_dir.hpp"
 #include "terramob/drawbar_table.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
@@ -51,27 +52,7 @@ const std::string kMeasured = kSourceDir + "/reports/data/krc_measured_2018_06_0
 // The CSV tables are written with 12 significant digits.
 constexpr double kCsvDigitsTol = 1e-10;  // relative
 
-// A fresh directory under the system temp dir, removed by the destructor.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("terramob_report_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string Write(const std::string& name, const std::string& text) const {
-    const std::string file = (path_ / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-  std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using testing::TempDir;
 
 std::string ReadAll(const std::string& path) {
   std::ifstream in(path);

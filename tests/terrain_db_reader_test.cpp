@@ -18,6 +18,7 @@
 #include <set>
 #include <string>
 
+#include "support/temp_dir.hpp"
 #include "terramob/error.hpp"
 #include "terramob/number_format.hpp"
 #include "terramob/terrain_columns.hpp"
@@ -46,27 +47,7 @@ void ExpectRelNear(double actual, double expected) {
   EXPECT_NEAR(actual, expected, std::abs(expected) * kConversionTol) << "expected " << expected;
 }
 
-// A fresh directory under the system temp dir, removed by the destructor.
-class TempDir {
- public:
-  TempDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::temp_directory_path() /
-            ("terramob_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  std::string Write(const std::string& name, const std::string& text) const {
-    const std::string file = (path_ / name).string();
-    std::ofstream(file) << text;
-    return file;
-  }
-  std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
+using testing::TempDir;
 
 const TerrainDatabase& Bundled() {
   static const TerrainDatabase database = TerrainDatabase::LoadDirectory(kDbDir);

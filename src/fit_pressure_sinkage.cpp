@@ -191,12 +191,7 @@ class PlateModel {
 
   /// Scale-free least squares in pressure: SSR / SST (= 1 - R^2).
   double Objective(const std::vector<double>& x) const {
-    const std::vector<double> predicted = Predict(ToParams(x));
-    double ssr = 0.0;
-    for (std::size_t i = 0; i < predicted.size(); ++i) {
-      ssr += (measured_[i] - predicted[i]) * (measured_[i] - predicted[i]);
-    }
-    return ssr / norm_;
+    return SumOfSquaredResiduals(measured_, Predict(ToParams(x))) / norm_;
   }
 
   const std::vector<double>& measured() const { return measured_; }

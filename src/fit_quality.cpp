@@ -17,6 +17,15 @@ double TotalSumOfSquares(const std::vector<double>& values) {
   return sst;
 }
 
+double SumOfSquaredResiduals(const std::vector<double>& measured,
+                             const std::vector<double>& predicted) {
+  double ssr = 0.0;
+  for (std::size_t i = 0; i < predicted.size(); ++i) {
+    ssr += (measured[i] - predicted[i]) * (measured[i] - predicted[i]);
+  }
+  return ssr;
+}
+
 FitQuality ComputeFitQuality(const std::vector<double>& measured,
                              const std::vector<double>& predicted) {
   if (measured.size() != predicted.size() || measured.empty()) {

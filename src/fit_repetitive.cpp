@@ -175,12 +175,7 @@ class CycleModel {
   }
 
   double Objective(const std::vector<double>& x) const {
-    const std::vector<double> predicted = Predict(K0(x), Au(x));
-    double ssr = 0.0;
-    for (std::size_t i = 0; i < predicted.size(); ++i) {
-      ssr += (measured_[i] - predicted[i]) * (measured_[i] - predicted[i]);
-    }
-    return ssr / norm_;
+    return SumOfSquaredResiduals(measured_, Predict(K0(x), Au(x))) / norm_;
   }
 
   const std::vector<double>& measured() const { return measured_; }

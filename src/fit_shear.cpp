@@ -97,12 +97,7 @@ class ShearModel {
   }
 
   double Objective(const std::vector<double>& x) const {
-    const std::vector<double> predicted = Predict(ToLaw(x));
-    double ssr = 0.0;
-    for (std::size_t i = 0; i < predicted.size(); ++i) {
-      ssr += (measured_[i] - predicted[i]) * (measured_[i] - predicted[i]);
-    }
-    return ssr / norm_;
+    return SumOfSquaredResiduals(measured_, Predict(ToLaw(x))) / norm_;
   }
 
   /// Start for a given K: s = (c + p tan(phi)) g(j) is linear in c and

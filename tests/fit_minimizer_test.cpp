@@ -133,6 +133,8 @@ TEST(MinimizerOptions, DefaultsAreValidAndBadOnesAreNamed) {
 TEST(FitQuality, RSquaredAndRmsd) {
   const FitQuality q = ComputeFitQuality({1.0, 2.0, 3.0, 4.0}, {1.0, 2.0, 3.0, 6.0});
   // SSR = 4, SST = 5, N = 4.
+  EXPECT_EQ(SumOfSquaredResiduals({1.0, 2.0, 3.0, 4.0}, {1.0, 2.0, 3.0, 6.0}), 4.0);
+  EXPECT_EQ(TotalSumOfSquares({1.0, 2.0, 3.0, 4.0}), 5.0);
   EXPECT_NEAR(q.r2, 1.0 - 4.0 / 5.0, 1e-15);
   EXPECT_DOUBLE_EQ(q.rmsd, 1.0);
   EXPECT_EQ(q.points, 4u);

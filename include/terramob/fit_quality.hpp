@@ -22,6 +22,11 @@ struct FitQuality {
 /// Sum of squared deviations of `values` from their mean (SST).
 double TotalSumOfSquares(const std::vector<double>& values);
 
+/// SSR = sum (measured - predicted)^2, the fits' objective before scaling.
+/// Pre: equal sizes.
+double SumOfSquaredResiduals(const std::vector<double>& measured,
+                             const std::vector<double>& predicted);
+
 /// R^2 and RMSD of `predicted` against `measured`. Pre: equal sizes, not empty.
 FitQuality ComputeFitQuality(const std::vector<double>& measured,
                              const std::vector<double>& predicted);

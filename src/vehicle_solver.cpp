@@ -203,29 +203,29 @@ VehicleState VehicleModel::Solve(double slip, double slope_rad, double drawbar_g
   };
   // V3 by the secant method on g, started with a Newton step on the previous
   // state's residual slope (the fixed-point step dp + g without one).
-  double slope = FirstStepSlope(previous);
-  bool slope_measured = false;
+  double dg_ddp = FirstStepSlope(previous);
+  bool dg_ddp_measured = false;
   double dp0 = drawbar_guess_N, g0 = residual(dp0);
   bool done = converged(g0);
-  double dp1 = dp0 - g0 / slope;
+  double dp1 = dp0 - g0 / dg_ddp;
   while (!done && state.iterations < options_.max_iterations) {
     const double g1 = residual(dp1);
-    const double denominator = g1 - g0;
-    if (denominator != 0.0 && std::isfinite(denominator / (dp1 - dp0))) {
-      slope = denominator / (dp1 - dp0);
-      slope_measured = true;
+    const double secant = (g1 - g0) / (dp1 - dp0);
+    if (secant != 0.0 && std::isfinite(secant)) {
+      dg_ddp = secant;
+      dg_ddp_measured = true;
     }
     if (converged(g1)) {
       done = true;
       break;
     }
-    const double next = slope_measured ? dp1 - g1 / slope : dp1 + g1;
+    const double next = dg_ddp_measured ? dp1 - g1 / dg_ddp : dp1 + g1;
     dp0 = dp1;
     g0 = g1;
     dp1 = std::isfinite(next) ? next : dp1 + g1;
   }
   // Met at the first residual, the solve keeps the previous state's slope.
-  state.residual_slope = slope_measured ? slope : (previous ? previous->residual_slope : 0.0);
+  state.residual_slope = dg_ddp_measured ? dg_ddp : (previous ? previous->residual_slope : 0.0);
   if (lift_off) {
     state.status = VehicleStatus::kAxleLiftOff;
   } else if (!done && state.status == VehicleStatus::kOk) {

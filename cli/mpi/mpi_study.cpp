@@ -81,12 +81,16 @@ void RemoveDirectoryOfFiles(const char* path) {
   ::rmdir(path);
 }
 
+// The notice goes out first: the launcher forwards a rank's standard error
+// only while it is still running, and it kills a rank that outlives its
+// SIGTERM by a second (Open MPI's odls_base_sigkill_timeout), so a notice
+// written after a long removal could be lost.
 extern "C" void OnStopSignal(int signal_number) {
+  const ssize_t ignored = ::write(STDERR_FILENO, g_stop_message, std::strlen(g_stop_message));
+  (void)ignored;
   if (g_remove_on_stop[0]) ::unlink(g_remove_on_stop);
   RemoveTemporaryOutputs();  // every other uncommitted output (uq --samples-out)
   if (g_remove_dir_on_stop[0]) RemoveDirectoryOfFiles(g_remove_dir_on_stop);
-  const ssize_t ignored = ::write(STDERR_FILENO, g_stop_message, std::strlen(g_stop_message));
-  (void)ignored;
   ::_exit(128 + signal_number);
 }
 

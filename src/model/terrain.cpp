@@ -250,13 +250,33 @@ void CheckShear(const TerrainParams& t) {
 
 // MODEL.md T8: every value inside the physical range of its column
 // (terrain_ranges.hpp), compared in SI with the column's factor.
+// The columns with a range, looked up by name once (Validate runs for every
+// Monte Carlo sample).
+struct RangedColumn {
+  std::size_t index;  ///< in TerrainNumericColumns()
+  const TerrainColumnRange* range;
+  double to_si;
+};
+
+const std::vector<RangedColumn>& RangedColumns() {
+  static const std::vector<RangedColumn> columns = [] {
+    std::vector<RangedColumn> out;
+    const std::vector<std::string>& names = TerrainNumericColumns();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const TerrainColumnRange* range = FindTerrainColumnRange(names[k]);
+      if (range) out.push_back({k, range, FindTerrainColumnInfo(names[k])->to_si});
+    }
+    return out;
+  }();
+  return columns;
+}
+
 void CheckRanges(const TerrainParams& t) {
-  for (const std::string& column : TerrainNumericColumns()) {
-    const TerrainColumnRange* range = FindTerrainColumnRange(column);
-    const std::optional<double> si = range ? GetTerrainFieldSi(t, column) : std::nullopt;
-    if (!si) continue;
-    const double to_si = FindTerrainColumnInfo(column)->to_si;
-    if (!range->Contains(*si, to_si)) Fail(t, column, *si / to_si, range->expected);
+  for (const RangedColumn& c : RangedColumns()) {
+    const std::optional<double> si = GetTerrainFieldSiAt(t, c.index);
+    if (si && !c.range->Contains(*si, c.to_si)) {
+      Fail(t, TerrainNumericColumns()[c.index], *si / c.to_si, c.range->expected);
+    }
   }
 }
 

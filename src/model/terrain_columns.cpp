@@ -329,13 +329,27 @@ std::optional<double> GetTerrainField(const TerrainParams& terrain, const std::s
   return *si / FindNumeric(column)->info.to_si;
 }
 
+namespace {
+
+std::optional<double> FieldSi(const TerrainParams& terrain, const NumericColumn& numeric) {
+  if (numeric.optional_member) return terrain.*numeric.optional_member;
+  const double value = terrain.*numeric.plain_member;
+  if (numeric.plain_member == &TerrainParams::n && value == 0.0) {
+    return std::nullopt;  // n > 0 for every soil
+  }
+  return value;
+}
+
+}  // namespace
+
 std::optional<double> GetTerrainFieldSi(const TerrainParams& terrain, const std::string& column) {
   const NumericColumn* numeric = FindNumeric(column);
   if (!numeric) ThrowNotNumeric(column, "");
-  if (numeric->optional_member) return terrain.*numeric->optional_member;
-  const double value = terrain.*numeric->plain_member;
-  if (numeric->info.name == "n" && value == 0.0) return std::nullopt;  // n > 0 for every soil
-  return value;
+  return FieldSi(terrain, *numeric);
+}
+
+std::optional<double> GetTerrainFieldSiAt(const TerrainParams& terrain, std::size_t index) {
+  return FieldSi(terrain, NumericTable()[index]);
 }
 
 void SetTerrainFieldValue(TerrainParams* terrain, const std::string& column, double file_value) {

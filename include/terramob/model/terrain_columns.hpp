@@ -19,6 +19,7 @@
 ///   Au_kN_per_m4, gamma_kN_per_m3.
 /// Every function below takes either spelling of a column.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,6 +93,10 @@ const TerrainColumnInfo* FindTerrainColumnInfo(const std::string& column);
 /// Value of a numeric column in SI units (see TerrainColumnInfo::si_unit), or
 /// nullopt when unset. Throws InputError for an unknown column.
 std::optional<double> GetTerrainFieldSi(const TerrainParams& terrain, const std::string& column);
+
+/// The same for the column TerrainNumericColumns()[index], without the look-up
+/// by name (for a per-sample check). Pre: index < TerrainNumericColumns().size().
+std::optional<double> GetTerrainFieldSiAt(const TerrainParams& terrain, std::size_t index);
 
 /// What an unset numeric column implies for `terrain` (a validated terrain),
 /// e.g. for k0_kN_per_m^3: "no repetitive-loading data: unloading treated as

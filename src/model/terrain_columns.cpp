@@ -348,6 +348,12 @@ std::optional<double> GetTerrainFieldSi(const TerrainParams& terrain, const std:
   return FieldSi(terrain, *numeric);
 }
 
+std::size_t TerrainNumericColumnIndex(const std::string& column) {
+  const NumericColumn* numeric = FindNumeric(column);
+  if (!numeric) ThrowNotNumeric(column, "");
+  return static_cast<std::size_t>(numeric - NumericTable().data());
+}
+
 std::optional<double> GetTerrainFieldSiAt(const TerrainParams& terrain, std::size_t index) {
   return FieldSi(terrain, NumericTable()[index]);
 }

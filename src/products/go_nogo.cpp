@@ -37,6 +37,14 @@ SlopeHoldLevel SolveGoNoGoLevel(const VehicleModel& model, double slip_limit) {
   return ChooseSlopeHoldSlips(model, SolveWithoutHitchLiftOff(model, slip_limit, 0.0));
 }
 
+SlopeHoldLevel SolveGoNoGoLevel(const VehicleModel& model, double slip_limit,
+                                const VehicleState& near) {
+  CheckSlipLimit(slip_limit);
+  if (near.status != VehicleStatus::kOk) return SolveGoNoGoLevel(model, slip_limit);
+  return ChooseSlopeHoldSlips(
+      model, SolveWithoutHitchLiftOff(model, slip_limit, 0.0, near.drawbar_N, &near));
+}
+
 GoNoGoResult EvaluateGoNoGo(const VehicleModel& model, double slope_pct, double slip_limit) {
   CheckSlope(slope_pct);
   return EvaluateGoNoGo(model, SolveGoNoGoLevel(model, slip_limit), slope_pct);

@@ -156,13 +156,16 @@ void JudgeSample(const UqContext& context, const UnitWork& work, const VehicleMo
 
 void EvaluateSample(const UqContext& context, const UnitWork& work, const TerrainParams& terrain,
                     double slope_pct, SampleOutcome* out) {
-  if (!work.sampler->terrain_varies()) {
+  if (!work.sampler->terrain_varies() || work.sampler->IsUnitTerrain(terrain)) {
     JudgeSample(context, work, *work.model, work.level, slope_pct, out);
     return;
   }
   const VehicleModel model(context.vehicle, terrain, context.model_options);
-  // As EvaluateGoNoGo(model, slope_pct, slip_limit), keeping the level states.
-  const SlopeHoldLevel level = SolveGoNoGoLevel(model, context.options.slip_limit);
+  // As EvaluateGoNoGo(model, slope_pct, slip_limit), keeping the level
+  // states, started from the unit's nominal state (the same within the
+  // solver tolerances; every thread and rank starts from the same state).
+  const SlopeHoldLevel level =
+      SolveGoNoGoLevel(model, context.options.slip_limit, work.level.at_limit);
   JudgeSample(context, work, model, level, slope_pct, out);
 }
 
@@ -456,6 +459,8 @@ UnitSampler::UnitSampler(const TerrainParams& terrain, double slope_pct,
     if (!v.is_slope) terrain_varies_ = true;
     // The unit's value is set (FitUncertainty); the law is checked (CheckUncertaintiesApply).
     v.marginal = Marginal::Resolve(u, NominalValue(terrain, slope_pct, u.parameter));
+    v.unit_value = *NominalValue(terrain, slope_pct, u.parameter);
+    if (!v.is_slope) v.index = TerrainNumericColumnIndex(u.parameter);
     varied_.push_back(v);
     chosen.push_back(k);
   }
@@ -472,6 +477,15 @@ std::vector<std::optional<double>> UnitSampler::DrawnValues(const TerrainParams&
   return values;
 }
 
+bool UnitSampler::IsUnitTerrain(const TerrainParams& drawn) const {
+  for (const Varied& v : varied_) {
+    if (!v.is_slope && GetTerrainFieldSiAt(drawn, v.index) != GetTerrainFieldSiAt(terrain_, v.index)) {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool UnitSampler::Draw(std::mt19937_64& engine, TerrainParams* terrain, double* slope_pct,
                        std::string* why, int* rejected) const {
   for (int attempt = 0; attempt < kMaxDrawAttempts; ++attempt) {
@@ -486,7 +500,7 @@ bool UnitSampler::Draw(std::mt19937_64& engine, TerrainParams* terrain, double* 
       const double value = v.marginal.FromStandardNormal(z[k]);
       if (v.is_slope) {
         *slope_pct = value;
-      } else {
+      } else if (value != v.unit_value) {  // the unit's value stays as it was
         SetTerrainFieldValue(terrain, v.column, value);
       }
     }

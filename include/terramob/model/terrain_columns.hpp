@@ -94,6 +94,10 @@ const TerrainColumnInfo* FindTerrainColumnInfo(const std::string& column);
 /// nullopt when unset. Throws InputError for an unknown column.
 std::optional<double> GetTerrainFieldSi(const TerrainParams& terrain, const std::string& column);
 
+/// The index in TerrainNumericColumns() of a numeric column (either
+/// spelling). Throws InputError for a column that is not numeric.
+std::size_t TerrainNumericColumnIndex(const std::string& column);
+
 /// The same for the column TerrainNumericColumns()[index], without the look-up
 /// by name (for a per-sample check). Pre: index < TerrainNumericColumns().size().
 std::optional<double> GetTerrainFieldSiAt(const TerrainParams& terrain, std::size_t index);

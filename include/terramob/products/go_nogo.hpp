@@ -71,6 +71,15 @@ struct GoNoGoResult {
 /// slip_limit in (0, 1].
 SlopeHoldLevel SolveGoNoGoLevel(const VehicleModel& model, double slip_limit = kGoNoGoSlip);
 
+/// The same, started from `near`: a mobile level state of the same vehicle
+/// at the same slip on a nearby terrain (a Monte Carlo sample starts from
+/// its unit's nominal state). Its DP and V3 slope start V3, its wheels start
+/// the wheel solves (MODEL.md V3, "Warm start from a nearby terrain"): the
+/// same states within the V3 and vertical tolerances, in fewer evaluations.
+/// A `near` that is not mobile is not used.
+SlopeHoldLevel SolveGoNoGoLevel(const VehicleModel& model, double slip_limit,
+                                const VehicleState& near);
+
 /// Go/NoGo of the unit (terrain of `model`, slope_pct [%], uphill positive,
 /// 100 tan(alpha)) at `slip_limit`. Throws InputError unless slip_limit is in
 /// (0, 1] and |slope_pct| < kMaxGoNoGoSlopePct.

@@ -154,12 +154,19 @@ class UnitSampler {
   std::vector<std::optional<double>> DrawnValues(const TerrainParams& terrain,
                                                  double slope_pct) const;
 
+  /// True when a terrain from Draw is the unit's own: every terrain
+  /// parameter drew the unit's value (a cv of 0 does), which Draw then leaves
+  /// as the unit had it, to the last bit.
+  bool IsUnitTerrain(const TerrainParams& drawn) const;
+
  private:
   struct Varied {
     std::string column;  ///< terrain column, or slope_pct
     bool is_slope = false;
     Marginal marginal;       ///< resolved about the unit's value
     std::size_t source = 0;  ///< its index among the constructor's uncertainties
+    double unit_value = 0.0;  ///< the unit's value (file units)
+    std::size_t index = 0;    ///< a terrain column's index in TerrainNumericColumns()
   };
 
   TerrainParams terrain_;

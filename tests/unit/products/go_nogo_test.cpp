@@ -192,6 +192,56 @@ TEST(GoNoGo, LevelStateOverloadGivesTheSameAnswer) {
   }
 }
 
+// A terrain near `t`: phi 8 % up, the modulus 30 % up, K 20 % down (the
+// spread of a Monte Carlo sample, tests/data/uncertainty_cgs.csv).
+TerrainParams Nearby(TerrainParams t) {
+  t.friction_angle_rad = *t.friction_angle_rad * 1.08;
+  if (t.kphi) t.kphi = *t.kphi * 1.3;
+  if (t.keq) t.keq = *t.keq * 1.3;
+  t.shear_modulus_K_m = *t.shear_modulus_K_m * 0.8;
+  return t;
+}
+
+TEST(GoNoGo, LevelStartedFromANearbyTerrainIsTheColdLevelWithinTheTolerances) {
+  // MODEL.md V3, "Warm start from a nearby terrain": the DP of each state is
+  // a V3 root to 1e-6 W (VehicleOptions::drawbar_tolerance), so two roots
+  // differ by at most twice that; the work is what the start saves.
+  const double dp_tol = 2.0 * VehicleOptions().drawbar_tolerance;
+  long cold_work = 0, warm_work = 0;
+  for (const char* id : {"krc_cgs_dry_2018_06_05", "krc_fgs_dry_2018_06_05",
+                         "krc_fgs_wet_2018_06_05", "krc_2ns_sand_2018_06_01",
+                         "krc_fgs_dry_2018_06_29", "krc_fgs_wet_2018_06_29",
+                         "krc_cgs_dry_2018_06_29"}) {
+    const VehicleState near = SolveGoNoGoLevel(VehicleModel(FedAlpha(), Db().Find(id))).at_limit;
+    ASSERT_EQ(near.status, VehicleStatus::kOk) << id;
+    const VehicleModel model(FedAlpha(), Nearby(Db().Find(id)));
+    const SlopeHoldLevel cold = SolveGoNoGoLevel(model);
+    const SlopeHoldLevel warm = SolveGoNoGoLevel(model, kGoNoGoSlip, near);
+    ASSERT_EQ(warm.at_limit.status, cold.at_limit.status) << id;
+    EXPECT_NEAR(warm.at_limit.DrawbarCoeff(), cold.at_limit.DrawbarCoeff(), dp_tol) << id;
+    EXPECT_NEAR(warm.at_limit.rut_depth_m, cold.at_limit.rut_depth_m, 1e-7) << id;
+    EXPECT_EQ(warm.slips, cold.slips) << id;
+    ASSERT_EQ(warm.level.size(), cold.level.size()) << id;
+    for (std::size_t k = 0; k < warm.level.size(); ++k) {
+      EXPECT_NEAR(warm.level[k].DrawbarCoeff(), cold.level[k].DrawbarCoeff(), dp_tol) << id;
+    }
+    cold_work += cold.at_limit.wheel_evaluations;
+    warm_work += warm.at_limit.wheel_evaluations;
+  }
+  EXPECT_LT(warm_work, cold_work * 8 / 10) << cold_work;  // at least a fifth saved
+}
+
+TEST(GoNoGo, ANearbyStateThatIsNotMobileIsNotUsed) {
+  const VehicleModel model(FedAlpha(), Db().Find("krc_cgs_dry_2018_06_05"));
+  VehicleState near = SolveGoNoGoLevel(model).at_limit;
+  near.status = VehicleStatus::kImmobilisedHub;
+  near.drawbar_N = 1e9;  // a start that would not converge
+  const SlopeHoldLevel cold = SolveGoNoGoLevel(model);
+  const SlopeHoldLevel from = SolveGoNoGoLevel(model, kGoNoGoSlip, near);
+  EXPECT_EQ(from.at_limit.drawbar_N, cold.at_limit.drawbar_N);
+  EXPECT_EQ(from.at_limit.wheel_evaluations, cold.at_limit.wheel_evaluations);
+}
+
 TEST(GoNoGo, BatchMatchesSingleCallsInOrderOnAnyThreadCount) {
   const VehicleParams v = FedAlpha();
   const VehicleModel soil(v, Db().Find("krc_cgs_dry_2018_06_05"));

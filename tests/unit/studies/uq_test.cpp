@@ -809,6 +809,50 @@ TEST(WilsonInterval, MatchesTheScoreIntervalAndKeepsTheEnds) {
   EXPECT_LT(ratio, 2.0);
 }
 
+TEST_F(UqFixture, EverySampleIsTheGoNoGoOfItsTerrainWithinTheSolverTolerance) {
+  // A sample's level state starts from its unit's nominal state (MODEL.md V3,
+  // "Warm start from a nearby terrain"): its verdicts and coefficients are
+  // those of gonogo on the drawn terrain, solved cold, to the V3 tolerance.
+  const auto uncertainties = ReadUncertaintyFile(kData + "uncertainty_cgs.csv");
+  const std::vector<UqUnit> units = {{"cgs", testing::KrcCgsDry0605(), 30.0},
+                                     {"fgs", testing::KrcFgsWet0605(), 12.0}};
+  UqOptions options;
+  options.samples = 150;
+  options.seed = 8;
+  options.keep_samples = true;
+  const std::vector<UqResult> results =
+      EvaluateUnitsUncertainty(vehicle_, {}, units, 0, uncertainties, options);
+  const double tol = 2.0 * VehicleOptions().drawbar_tolerance;
+  int compared = 0, go = 0;
+  for (std::size_t u = 0; u < units.size(); ++u) {
+    ASSERT_TRUE(results[u].status.ok()) << ToString(results[u].status);
+    for (const UqSample& s : results[u].sample_details) {
+      TerrainParams terrain = units[u].terrain;
+      for (std::size_t k = 0; k < uncertainties.size(); ++k) {
+        if (s.values[k] && uncertainties[k].parameter != "slope_pct") {
+          SetTerrainFieldValue(&terrain, uncertainties[k].parameter, *s.values[k]);
+        }
+      }
+      const GoNoGoResult cold = EvaluateGoNoGo(VehicleModel(vehicle_, terrain), s.slope_pct);
+      EXPECT_EQ(s.status, cold.status);
+      ASSERT_TRUE(s.dp_coeff_slope_rule && s.dp_coeff_slope_equilibrium);
+      EXPECT_NEAR(*s.dp_coeff_slope_rule, cold.dp_coeff_slope_rule, tol);
+      EXPECT_NEAR(*s.dp_coeff_slope_equilibrium, cold.dp_coeff_slope_equilibrium, tol);
+      if (std::fabs(cold.dp_coeff_slope_rule) > tol) {
+        EXPECT_EQ(s.go_rule, cold.go_rule);
+      }
+      if (std::fabs(cold.dp_coeff_slope_equilibrium) > tol) {
+        EXPECT_EQ(s.go_equilibrium, cold.go_equilibrium);
+      }
+      ++compared;
+      go += s.go_rule;
+    }
+  }
+  EXPECT_EQ(compared, 300);
+  EXPECT_GT(go, 0);
+  EXPECT_LT(go, compared);  // both verdicts among the samples
+}
+
 TEST_F(UqFixture, TheNewSummaryColumnsAreThoseOfTheSamples) {
   // phi 55 deg with cv 0.1 on one unit: about 1/3 of the draws beyond 60
   // deg are drawn again; the slope spread makes some samples NOGO.

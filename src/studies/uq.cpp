@@ -479,7 +479,8 @@ std::vector<std::optional<double>> UnitSampler::DrawnValues(const TerrainParams&
 
 bool UnitSampler::IsUnitTerrain(const TerrainParams& drawn) const {
   for (const Varied& v : varied_) {
-    if (!v.is_slope && GetTerrainFieldSiAt(drawn, v.index) != GetTerrainFieldSiAt(terrain_, v.index)) {
+    if (!v.is_slope &&
+        GetTerrainFieldSiAt(drawn, v.index) != GetTerrainFieldSiAt(terrain_, v.index)) {
       return false;
     }
   }

@@ -208,10 +208,10 @@ TEST(GoNoGo, LevelStartedFromANearbyTerrainIsTheColdLevelWithinTheTolerances) {
   // differ by at most twice that; the work is what the start saves.
   const double dp_tol = 2.0 * VehicleOptions().drawbar_tolerance;
   long cold_work = 0, warm_work = 0;
-  for (const char* id : {"krc_cgs_dry_2018_06_05", "krc_fgs_dry_2018_06_05",
-                         "krc_fgs_wet_2018_06_05", "krc_2ns_sand_2018_06_01",
-                         "krc_fgs_dry_2018_06_29", "krc_fgs_wet_2018_06_29",
-                         "krc_cgs_dry_2018_06_29"}) {
+  for (const char* id :
+       {"krc_cgs_dry_2018_06_05", "krc_fgs_dry_2018_06_05", "krc_fgs_wet_2018_06_05",
+        "krc_2ns_sand_2018_06_01", "krc_fgs_dry_2018_06_29", "krc_fgs_wet_2018_06_29",
+        "krc_cgs_dry_2018_06_29"}) {
     const VehicleState near = SolveGoNoGoLevel(VehicleModel(FedAlpha(), Db().Find(id))).at_limit;
     ASSERT_EQ(near.status, VehicleStatus::kOk) << id;
     const VehicleModel model(FedAlpha(), Nearby(Db().Find(id)));

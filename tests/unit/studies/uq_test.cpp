@@ -401,6 +401,17 @@ TEST(CheckUncertaintiesApply, NamesTheUnitTheParameterAndWhyOrNotesASkip) {
 
 class UqFixture : public ::testing::Test {
  protected:
+  // The units' results with every sample kept (UqOptions::keep_samples).
+  std::vector<UqResult> WithSamples(const std::vector<UqUnit>& units,
+                                    const std::vector<ParameterUncertainty>& uncertainties,
+                                    std::uint64_t samples, std::uint64_t seed) const {
+    UqOptions options;
+    options.samples = samples;
+    options.seed = seed;
+    options.keep_samples = true;
+    return EvaluateUnitsUncertainty(vehicle_, {}, units, 0, uncertainties, options);
+  }
+
   VehicleParams vehicle_ = ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
 };
 
@@ -816,12 +827,7 @@ TEST_F(UqFixture, EverySampleIsTheGoNoGoOfItsTerrainWithinTheSolverTolerance) {
   const auto uncertainties = ReadUncertaintyFile(kData + "uncertainty_cgs.csv");
   const std::vector<UqUnit> units = {{"cgs", testing::KrcCgsDry0605(), 30.0},
                                      {"fgs", testing::KrcFgsWet0605(), 12.0}};
-  UqOptions options;
-  options.samples = 150;
-  options.seed = 8;
-  options.keep_samples = true;
-  const std::vector<UqResult> results =
-      EvaluateUnitsUncertainty(vehicle_, {}, units, 0, uncertainties, options);
+  const std::vector<UqResult> results = WithSamples(units, uncertainties, 150, 8);
   const double tol = 2.0 * VehicleOptions().drawbar_tolerance;
   int compared = 0, go = 0;
   for (std::size_t u = 0; u < units.size(); ++u) {
@@ -863,13 +869,10 @@ TEST_F(UqFixture, TheNewSummaryColumnsAreThoseOfTheSamples) {
   const std::vector<ParameterUncertainty> uncertainties = {
       Uncertain("phi_deg", Distribution::kNormal, 0.1),
       Uncertain("slope_pct", Distribution::kNormal, 0.3)};
+  const std::vector<UqResult> results = WithSamples(units, uncertainties, 300, 4);
   UqOptions options;
   options.samples = 300;
   options.seed = 4;
-  options.keep_samples = true;
-  const std::vector<UqResult> results =
-      EvaluateUnitsUncertainty(vehicle_, {}, units, 0, uncertainties, options);
-  options.keep_samples = false;
   const std::vector<UqResult> plain =
       EvaluateUnitsUncertainty(vehicle_, {}, units, 0, uncertainties, options);
   ASSERT_EQ(results.size(), 2u);

@@ -23,7 +23,10 @@ case_name=$1
 cli=$2
 mpiexec=$3
 # Root (CI) needs --allow-run-as-root; 3 ranks on 2 cores need --oversubscribe.
-mpirun=("$mpiexec" --allow-run-as-root --oversubscribe)
+# A killed rank's job: Open MPI sends the others SIGTERM, then SIGKILL after
+# odls_base_sigkill_timeout s (default 1); beside other tests on 2 cores rank
+# 0 may not run its handler within 1 s (docs/SCALING.md, "Failures").
+mpirun=("$mpiexec" --allow-run-as-root --oversubscribe --mca odls_base_sigkill_timeout 5)
 work=$(mktemp -d "${TMPDIR:-/tmp}/terramob-mpi-test.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 # Open MPI's session directory (ompi.HOST.UID) under this test's own
@@ -56,17 +59,22 @@ units() {  # units FILE: 60 units, four soils, slopes 1 to 60 % (none 0: uncerta
   } >"$1"
 }
 
+# The waits below are bounds, not timings: on a loaded machine (CI runs
+# other tests beside these) mpirun and its ranks can take many seconds to
+# start, so each waits up to about a minute and goes on as soon as it may.
+wait_tries=3000  # x 0.02 s
+
 # The PID of MPI rank $2 among the children of mpirun (PID $1); waits for it.
 rank_pid() {
   local tries pid
-  for tries in $(seq 1 200); do
+  for tries in $(seq 1 "$wait_tries"); do
     for pid in $(pgrep -P "$1" || true); do
       if tr '\0' '\n' <"/proc/$pid/environ" 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2"; then
         echo "$pid"
         return 0
       fi
     done
-    sleep 0.05
+    sleep 0.02
   done
   return 1
 }
@@ -142,7 +150,7 @@ case "$case_name" in
     job=$!
     victim=$(rank_pid "$job" 1) || fail "rank 1 never started"
     # Kill once rank 0 has written some rows (the header and at least one block).
-    for tries in $(seq 1 600); do
+    for tries in $(seq 1 "$wait_tries"); do
       [[ -f "$out.partial" && $(wc -l <"$out.partial") -gt 1 ]] && break
       sleep 0.02
     done
@@ -171,7 +179,7 @@ case "$case_name" in
       2>"$work/killed.err" &
     job=$!
     victim=$(rank_pid "$job" 2) || fail "rank 2 never started"
-    for tries in $(seq 1 600); do  # rank 0 has opened its temporary output
+    for tries in $(seq 1 "$wait_tries"); do  # rank 0 has opened its temporary output
       compgen -G "$out.tmp.*" >/dev/null && break
       sleep 0.02
     done
@@ -217,7 +225,7 @@ case "$case_name" in
       2>"$work/killed.err" &
     job=$!
     victim=$(rank_pid "$job" 1) || fail "rank 1 never started"
-    for tries in $(seq 1 600); do  # rank 0 has made its partial directory
+    for tries in $(seq 1 "$wait_tries"); do  # rank 0 has made its partial directory
       compgen -G "$out.partial-*" >/dev/null && break
       sleep 0.02
     done

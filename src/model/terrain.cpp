@@ -248,8 +248,6 @@ void CheckShear(const TerrainParams& t) {
   CheckPositive(t, t.rubber_shear_modulus_K_m, "K_r_cm", 100.0);
 }
 
-// MODEL.md T8: every value inside the physical range of its column
-// (terrain_ranges.hpp), compared in SI with the column's factor.
 // The columns with a range, looked up by name once (Validate runs for every
 // Monte Carlo sample).
 struct RangedColumn {
@@ -271,6 +269,8 @@ const std::vector<RangedColumn>& RangedColumns() {
   return columns;
 }
 
+// MODEL.md T8: every value inside the physical range of its column
+// (terrain_ranges.hpp), compared in SI with the column's factor.
 void CheckRanges(const TerrainParams& t) {
   for (const RangedColumn& c : RangedColumns()) {
     const std::optional<double> si = GetTerrainFieldSiAt(t, c.index);

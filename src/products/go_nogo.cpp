@@ -40,9 +40,9 @@ SlopeHoldLevel SolveGoNoGoLevel(const VehicleModel& model, double slip_limit) {
 SlopeHoldLevel SolveGoNoGoLevel(const VehicleModel& model, double slip_limit,
                                 const VehicleState& near) {
   CheckSlipLimit(slip_limit);
-  if (near.status != VehicleStatus::kOk) return SolveGoNoGoLevel(model, slip_limit);
+  const VehicleState* warm = near.status == VehicleStatus::kOk ? &near : nullptr;
   return ChooseSlopeHoldSlips(
-      model, SolveWithoutHitchLiftOff(model, slip_limit, 0.0, near.drawbar_N, &near));
+      model, SolveWithoutHitchLiftOff(model, slip_limit, 0.0, warm ? warm->drawbar_N : 0.0, warm));
 }
 
 GoNoGoResult EvaluateGoNoGo(const VehicleModel& model, double slope_pct, double slip_limit) {

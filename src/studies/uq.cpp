@@ -458,8 +458,9 @@ UnitSampler::UnitSampler(const TerrainParams& terrain, double slope_pct,
     v.is_slope = u.parameter == kSlopeColumn;
     if (!v.is_slope) terrain_varies_ = true;
     // The unit's value is set (FitUncertainty); the law is checked (CheckUncertaintiesApply).
-    v.marginal = Marginal::Resolve(u, NominalValue(terrain, slope_pct, u.parameter));
-    v.unit_value = *NominalValue(terrain, slope_pct, u.parameter);
+    const std::optional<double> unit_value = NominalValue(terrain, slope_pct, u.parameter);
+    v.marginal = Marginal::Resolve(u, unit_value);
+    v.unit_value = *unit_value;
     if (!v.is_slope) v.index = TerrainNumericColumnIndex(u.parameter);
     varied_.push_back(v);
     chosen.push_back(k);

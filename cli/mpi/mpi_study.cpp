@@ -269,8 +269,8 @@ int ServeBlocks(const std::string& command, const StudyJob& job, int rank) {
       reply = WithId(id, evaluate(BodyOf(message)));
     } catch (const std::exception& e) {
       tag = kTagFailed;
-      reply = WithId(id, "terramob " + command + " on MPI rank " + std::to_string(rank) + ": " +
-                             e.what());
+      reply = WithId(
+          id, "terramob " + command + " on MPI rank " + std::to_string(rank) + ": " + e.what());
     }
     MPI_Wait(&pending, MPI_STATUS_IGNORE);
     sending = std::move(reply);

@@ -3,6 +3,8 @@
 // product or study with the GIL released, and returns the columns of the
 // CLI command's CSV output as arrays.
 
+#include "functions.hpp"
+
 #include <pybind11/stl.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 
 #include "columns.hpp"
 #include "core/number_format.hpp"
-#include "functions.hpp"
 #include "model_objects.hpp"
 #include "terramob/core/error.hpp"
 #include "terramob/io/batch_run.hpp"
@@ -29,12 +30,12 @@
 #include "terramob/io/units_reader.hpp"
 #include "terramob/io/uq_run.hpp"
 #include "terramob/io/uq_writer.hpp"
+#include "terramob/model/terrain_columns.hpp"
 #include "terramob/products/drawbar_table.hpp"
 #include "terramob/products/go_nogo.hpp"
 #include "terramob/products/gradeability.hpp"
 #include "terramob/products/slip_list.hpp"
 #include "terramob/products/speed_made_good.hpp"
-#include "terramob/model/terrain_columns.hpp"
 #include "terramob/studies/doe.hpp"
 
 namespace py = pybind11;
@@ -67,8 +68,8 @@ py::dict Drawbar(const Vehicle& vehicle, py::handle terrain, const TerrainDataba
                  const std::optional<std::vector<double>>& slips, double slope_pct,
                  const VehicleOptions& options) {
   CheckSlope(slope_pct);
-  const std::vector<double> list = slips ? CheckedSlips(*slips, "slips")
-                                         : MakeSlipRange(0.01, 1.0, 0.01, "slips");
+  const std::vector<double> list =
+      slips ? CheckedSlips(*slips, "slips") : MakeSlipRange(0.01, 1.0, 0.01, "slips");
   const TerrainParams params = TerrainArgument(terrain, db);
   std::vector<VehicleState> rows;
   {
@@ -94,15 +95,15 @@ py::dict Grade(const Vehicle& vehicle, py::handle terrain, const TerrainDatabase
   return out.ToDict();
 }
 
-py::dict Evaluate(const Vehicle& vehicle, py::handle points, const TerrainDatabase& db,
-                  int threads, double slip_limit, const VehicleOptions& options) {
+py::dict Evaluate(const Vehicle& vehicle, py::handle points, const TerrainDatabase& db, int threads,
+                  double slip_limit, const VehicleOptions& options) {
   CheckThreads(threads);
   const CsvTextSource source = ColumnsToCsv(points, "points");
   ArrayColumns out(BatchOutcomeColumns());
   {
     py::gil_scoped_release release;
-    for (const BatchOutcome& outcome : EvaluatePoints(vehicle.params, options, source, threads, &db,
-                                                              slip_limit)) {
+    for (const BatchOutcome& outcome :
+         EvaluatePoints(vehicle.params, options, source, threads, &db, slip_limit)) {
       out.Add(BatchOutcomeFields(outcome));
     }
   }
@@ -146,7 +147,7 @@ py::object Uq(const Vehicle& vehicle, py::handle units, py::handle uncertainty, 
           ? ReadProblemFile(uncertainty.cast<std::string>())
           : ReadUncertaintyText(ColumnsToCsv(uncertainty, "uncertainty"));
   const CsvTextSource source = ColumnsToCsv(units, "units");
-  ArrayColumns out(UqResultColumns(uq));  // as the CLI without --speed
+  ArrayColumns out(UqResultColumns(uq));                         // as the CLI without --speed
   ArrayColumns sample_rows(UqSampleColumns(uncertainties, uq));  // as --samples-out
   {
     py::gil_scoped_release release;
@@ -195,8 +196,7 @@ py::dict Doe(const std::string& design, std::optional<long long> n, py::handle r
                            return GetTerrainField(*base_values, parameter);
                          })
           : ReadRangesText(ColumnsToCsv(ranges, "ranges"));
-  const DoeBase base =
-      base_values ? MakeDoeBase(*base_values, slope_pct) : EmptyDoeBase(slope_pct);
+  const DoeBase base = base_values ? MakeDoeBase(*base_values, slope_pct) : EmptyDoeBase(slope_pct);
   const DoeBase resolved = ResolveDoeBase(base, range_list);
   ArrayColumns out(DoePointsResultColumns(resolved, range_list));
   {
@@ -214,8 +214,8 @@ py::dict Doe(const std::string& design, std::optional<long long> n, py::handle r
 }
 
 py::dict Speed(const Vehicle& vehicle, py::handle units, const TerrainDatabase& db,
-               const std::string& direction_text, double cutoff_kmh, double slip_limit,
-               int threads, const VehicleOptions& options) {
+               const std::string& direction_text, double cutoff_kmh, double slip_limit, int threads,
+               const VehicleOptions& options) {
   CheckThreads(threads);
   const TravelDirection direction = ParseTravelDirection(direction_text, "direction");
   CheckSpeedVehicle(vehicle.params, vehicle.path);

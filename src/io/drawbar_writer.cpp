@@ -15,11 +15,13 @@ constexpr std::size_t kAxleFields = 6;
 
 std::vector<ResultColumn> DrawbarResultColumns(std::size_t axles) {
   using K = ResultKind;
-  std::vector<ResultColumn> columns = {
-      {"slip", K::kNumber},        {"drawbar_coeff", K::kNumber},
-      {"thrust_coeff", K::kNumber}, {"resistance_coeff", K::kNumber},
-      {"tractive_efficiency", K::kNumber}, {"rut_depth_m", K::kNumber},
-      {"status", K::kText}};
+  std::vector<ResultColumn> columns = {{"slip", K::kNumber},
+                                       {"drawbar_coeff", K::kNumber},
+                                       {"thrust_coeff", K::kNumber},
+                                       {"resistance_coeff", K::kNumber},
+                                       {"tractive_efficiency", K::kNumber},
+                                       {"rut_depth_m", K::kNumber},
+                                       {"status", K::kText}};
   for (std::size_t k = 1; k <= axles; ++k) {
     const std::string a = "axle" + std::to_string(k) + "_";
     for (const char* name : {"load_N", "sinkage_m", "thrust_N", "resistance_N", "torque_Nm"}) {

@@ -42,14 +42,14 @@ std::string IdentifierAlias(const std::string& name) {
 
 NumericColumn Optional(const char* name, const char* file_unit, const char* si_unit, double to_si,
                        const char* meaning, std::optional<double> TerrainParams::*member) {
-  return NumericColumn{{name, IdentifierAlias(name), file_unit, si_unit, to_si, meaning}, member,
-                       nullptr};
+  return NumericColumn{
+      {name, IdentifierAlias(name), file_unit, si_unit, to_si, meaning}, member, nullptr};
 }
 
 NumericColumn Plain(const char* name, const char* file_unit, const char* si_unit, double to_si,
                     const char* meaning, double TerrainParams::*member) {
-  return NumericColumn{{name, IdentifierAlias(name), file_unit, si_unit, to_si, meaning}, nullptr,
-                       member};
+  return NumericColumn{
+      {name, IdentifierAlias(name), file_unit, si_unit, to_si, meaning}, nullptr, member};
 }
 
 // Canonical order, as documented in terrain_columns.hpp and terrain_db/README.md.
@@ -68,16 +68,18 @@ const std::vector<NumericColumn>& NumericTable() {
                "unloading/reloading stiffness at zu = 0, ku = k0 + Au zu (MODEL.md T2)",
                &TerrainParams::k0),
       Optional("Au_kN_per_m^4", "kN/m^4", "N/m^4", kKiloToUnit,
-               "slope of the unloading/reloading stiffness with zu (MODEL.md T2)", &TerrainParams::Au),
+               "slope of the unloading/reloading stiffness with zu (MODEL.md T2)",
+               &TerrainParams::Au),
       Optional("c_kPa", "kPa", "Pa", kKiloToUnit, "soil cohesion (MODEL.md T3)",
                &TerrainParams::cohesion_Pa),
       Optional("phi_deg", "deg", "rad", kRadPerDeg, "soil internal friction angle (MODEL.md T3)",
                &TerrainParams::friction_angle_rad),
-      Optional("K_cm", "cm", "m", kMetrePerCentimetre, "soil shear deformation modulus (MODEL.md T3)",
-               &TerrainParams::shear_modulus_K_m),
+      Optional("K_cm", "cm", "m", kMetrePerCentimetre,
+               "soil shear deformation modulus (MODEL.md T3)", &TerrainParams::shear_modulus_K_m),
       Optional("ca_kPa", "kPa", "Pa", kKiloToUnit, "rubber-soil adhesion (MODEL.md T3, T4)",
                &TerrainParams::adhesion_ca_Pa),
-      Optional("phi_r_deg", "deg", "rad", kRadPerDeg, "rubber-soil friction angle (MODEL.md T3, T4)",
+      Optional("phi_r_deg", "deg", "rad", kRadPerDeg,
+               "rubber-soil friction angle (MODEL.md T3, T4)",
                &TerrainParams::rubber_friction_angle_rad),
       Optional("K_r_cm", "cm", "m", kMetrePerCentimetre,
                "rubber-soil shear deformation modulus (MODEL.md T3, T4)",
@@ -87,7 +89,8 @@ const std::vector<NumericColumn>& NumericTable() {
                &TerrainParams::unit_weight_N_per_m3),
       Optional("mu", "-", "-", 1.0, "tire-surface Coulomb friction of a hard surface (MODEL.md T6)",
                &TerrainParams::mu),
-      Plain("i0", "-", "-", 1.0, "slip constant of the hard-surface curve 1 - exp(-i/i0) (MODEL.md T6)",
+      Plain("i0", "-", "-", 1.0,
+            "slip constant of the hard-surface curve 1 - exp(-i/i0) (MODEL.md T6)",
             &TerrainParams::hard_surface_i0),
       // Cone index (MODEL.md C1), after the bevameter and hard-surface columns.
       Optional("rci_kPa", "kPa", "Pa", kKiloToUnit,
@@ -179,18 +182,17 @@ std::string JoinNames(const std::vector<std::string>& names) {
                                      const std::string& file, long line) {
   ThrowInputError({file, line}, column, value,
                   "a terrain column (" + JoinNames(TerrainTextColumns()) + ", " +
-                      JoinNames(TerrainNumericColumns()) + ", " +
-                      JoinNames(TerrainClassColumns()) + ")");
+                      JoinNames(TerrainNumericColumns()) + ", " + JoinNames(TerrainClassColumns()) +
+                      ")");
 }
 
 [[noreturn]] void ThrowNotNumeric(const std::string& column, const std::string& value) {
   ThrowBadOption(column, value,
-                  "a numeric terrain column (" + JoinNames(TerrainNumericColumns()) + ")");
+                 "a numeric terrain column (" + JoinNames(TerrainNumericColumns()) + ")");
 }
 
 [[noreturn]] void ThrowNotText(const std::string& column) {
-  ThrowBadOption(column, "",
-                  "a text terrain column (" + JoinNames(TerrainTextColumns()) + ")");
+  ThrowBadOption(column, "", "a text terrain column (" + JoinNames(TerrainTextColumns()) + ")");
 }
 
 // "inf" / "nan" parse with strtod but are not accepted values.

@@ -5,10 +5,10 @@
 #include <unordered_map>
 #include <vector>
 
+#include "core/number_format.hpp"
 #include "terramob/core/error.hpp"
 #include "terramob/numerics/parallel_for.hpp"
 #include "terramob/products/gradeability.hpp"
-#include "core/number_format.hpp"
 
 namespace terramob {
 namespace {
@@ -26,7 +26,7 @@ void CheckSlipLimit(double slip_limit) {
 void CheckSlope(double slope_pct) {
   if (!(std::fabs(slope_pct) < kMaxGoNoGoSlopePct)) {
     ThrowBadOption("slope_pct", FormatNumber(slope_pct),
-                    "a slope in (-1000, 1000) % (100 tan(alpha), uphill positive)");
+                   "a slope in (-1000, 1000) % (100 tan(alpha), uphill positive)");
   }
 }
 
@@ -56,8 +56,8 @@ GoNoGoResult EvaluateGoNoGo(const VehicleModel& model, const SlopeHoldLevel& hol
   return EvaluateGoNoGo(model, hold, slope_pct, &slope);
 }
 
-GoNoGoResult EvaluateGoNoGo(const VehicleModel& model, const SlopeHoldLevel& hold,
-                            double slope_pct, VehicleState* slope_state) {
+GoNoGoResult EvaluateGoNoGo(const VehicleModel& model, const SlopeHoldLevel& hold, double slope_pct,
+                            VehicleState* slope_state) {
   CheckSlope(slope_pct);
   const VehicleState& level = hold.at_limit;
   GoNoGoResult r;

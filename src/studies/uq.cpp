@@ -7,13 +7,13 @@
 #include <limits>
 #include <memory>
 
+#include "core/number_format.hpp"
+#include "terramob/core/error.hpp"
+#include "terramob/model/terrain_columns.hpp"
+#include "terramob/numerics/parallel_for.hpp"
+#include "terramob/products/speed_made_good.hpp"
 #include "terramob/studies/doe.hpp"
 #include "terramob/studies/marginal.hpp"
-#include "terramob/core/error.hpp"
-#include "terramob/numerics/parallel_for.hpp"
-#include "core/number_format.hpp"
-#include "terramob/model/terrain_columns.hpp"
-#include "terramob/products/speed_made_good.hpp"
 #include "terramob/vehicle/vehicle_solver.hpp"
 
 namespace terramob {
@@ -43,8 +43,9 @@ std::string UnusedTerrainParameter(const TerrainParams& terrain, const std::stri
   const bool cone = form == PressureSinkageForm::kConeIndex;
   if (GetTerrainField(terrain, column)) {  // set, but some are ignored where they do not apply
     if (column == "i0" && !hard) {
-      return id + " is not a hard surface, and i0 is the slip constant of the "
-                      "hard-surface thrust curve only (MODEL.md T6)";
+      return id +
+             " is not a hard surface, and i0 is the slip constant of the "
+             "hard-surface thrust curve only (MODEL.md T6)";
     }
     if (column == "n1" && (hard || cone)) {
       return id + " is " + (hard ? "a hard surface" : "a cone-index terrain") +
@@ -53,16 +54,18 @@ std::string UnusedTerrainParameter(const TerrainParams& terrain, const std::stri
     return "";
   }
   if (cone && !IsConeIndexColumn(column)) {
-    return id + " is a cone-index terrain (MODEL.md C1): use the cone-index values it "
-                         "gives (rci_kPa, ci_kPa, ri, G_kPa_per_m)";
+    return id +
+           " is a cone-index terrain (MODEL.md C1): use the cone-index values it "
+           "gives (rci_kPa, ci_kPa, ri, G_kPa_per_m)";
   }
   if (form == PressureSinkageForm::kEquivalent &&
       (column == "kc_kN_per_m^(n+1)" || column == "kphi_kN_per_m^(n+2)")) {
     return id + " is keq-form (p = keq z^n, MODEL.md T1'): use keq_kN_per_m^(n+2)";
   }
   if (form == PressureSinkageForm::kBekker && column == "keq_kN_per_m^(n+2)") {
-    return id + " is Bekker-form (p = (kc/b + kphi) z^n, MODEL.md T1): use "
-                         "kc_kN_per_m^(n+1) and kphi_kN_per_m^(n+2)";
+    return id +
+           " is Bekker-form (p = (kc/b + kphi) z^n, MODEL.md T1): use "
+           "kc_kN_per_m^(n+1) and kphi_kN_per_m^(n+2)";
   }
   return id + " has no " + column + ": " + MissingTerrainFieldMeaning(terrain, column);
 }
@@ -73,10 +76,10 @@ struct BlockTally {
   std::uint64_t go_equilibrium = 0;
   std::uint64_t go_speed = 0;
   std::array<std::uint64_t, kVehicleStatusCount> not_mobile{};  ///< samples by GoNoGoResult::status
-  std::uint64_t resampled = 0;                           ///< samples drawn again at least once
-  std::uint64_t rejected = 0;                            ///< draws rejected
-  UqFailure failure = UqFailure::kNone;                  ///< a draw or a model failed
-  std::string why;                                       ///< its message
+  std::uint64_t resampled = 0;           ///< samples drawn again at least once
+  std::uint64_t rejected = 0;            ///< draws rejected
+  UqFailure failure = UqFailure::kNone;  ///< a draw or a model failed
+  std::string why;                       ///< its message
 };
 
 // One unit in flight.
@@ -86,12 +89,12 @@ struct UnitWork {
   std::unique_ptr<VehicleModel> model;  ///< the unit's own terrain
   SlopeHoldLevel level;                 ///< its level states at the slip limit
   std::unique_ptr<UnitSampler> sampler;
-  std::string invalid;     ///< the model's refusal of the unit's terrain, if any
-  std::vector<double> dp;  ///< the rule's (DP/W)_slope per sample, -inf when not mobile
+  std::string invalid;                 ///< the model's refusal of the unit's terrain, if any
+  std::vector<double> dp;              ///< the rule's (DP/W)_slope per sample, -inf when not mobile
   std::vector<double> dp_equilibrium;  ///< D(alpha) per sample, -inf when no slope state is mobile
   std::vector<UqSample> details;       ///< with UqOptions::keep_samples
-  std::vector<double> speed;  ///< [m/s] v_smg per sample, 0 when NoGo (with the speed)
-  UnitSpeedLimits limits;     ///< the unit's ride and speed limits (with the speed)
+  std::vector<double> speed;           ///< [m/s] v_smg per sample, 0 when NoGo (with the speed)
+  UnitSpeedLimits limits;              ///< the unit's ride and speed limits (with the speed)
   std::vector<BlockTally> blocks;
 };
 
@@ -317,7 +320,7 @@ std::string ToString(const UqStatus& status) {
 void Validate(const UqOptions& options) {
   if (options.samples < 1 || options.samples > kMaxSamples) {
     ThrowBadOption("UqOptions::samples", std::to_string(options.samples),
-                    "a number of samples in [1, " + std::to_string(kMaxSamples) + "]");
+                   "a number of samples in [1, " + std::to_string(kMaxSamples) + "]");
   }
   if (!(options.slip_limit > 0.0 && options.slip_limit <= 1.0)) {
     ThrowBadOption("UqOptions::slip_limit", options.slip_limit, "a slip in (0, 1]");

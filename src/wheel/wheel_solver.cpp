@@ -140,8 +140,9 @@ WheelModel::WheelModel(const TerrainParams& terrain, const TireParams& tire,
                        double ground_clearance_m, const WheelOptions& options)
     : tire_(tire), options_(options), ground_clearance_m_(ground_clearance_m) {
   if (terrain.Form() == PressureSinkageForm::kConeIndex) {
-    throw std::invalid_argument("WheelModel: terrain '" + terrain.id +
-                                "' is a cone-index terrain (MakeWheelTerrainModel chooses its model)");
+    throw std::invalid_argument(
+        "WheelModel: terrain '" + terrain.id +
+        "' is a cone-index terrain (MakeWheelTerrainModel chooses its model)");
   }
   Validate(options);
   rule_ = &GaussLegendreRule(options.quadrature_points);
@@ -149,10 +150,10 @@ WheelModel::WheelModel(const TerrainParams& terrain, const TireParams& tire,
     hard_surface_ = true;
     mu_ = *terrain.mu;
     hard_i0_ = terrain.hard_surface_i0;
-    notes_.push_back(
-        "terrain '" + terrain.id +
-        "' is a hard surface (MODEL.md T6): thrust mu Wz (1 - exp(-i/i0)), mu = " + FormatNumber(mu_) +
-        ", i0 = " + FormatNumber(hard_i0_) + "; resistance f_rr Wz");
+    notes_.push_back("terrain '" + terrain.id +
+                     "' is a hard surface (MODEL.md T6): thrust mu Wz (1 - exp(-i/i0)), mu = " +
+                     FormatNumber(mu_) + ", i0 = " + FormatNumber(hard_i0_) +
+                     "; resistance f_rr Wz");
     if (options.slope_bearing != SlopeBearing::kNone) {
       notes_.push_back(
           "terrain '" + terrain.id + "' is a hard surface: the slope bearing factors (" +
@@ -384,8 +385,7 @@ WheelResult WheelModel::SolveWongReece(double load_N, double slip, const Contact
 
 template <typename Elastic>
 WheelResult WheelModel::SolveElastic(double load_N, double slip, double surface, double z_pg,
-                                     double delta_hub, double f_rigid_max,
-                                     Elastic& elastic) const {
+                                     double delta_hub, double f_rigid_max, Elastic& elastic) const {
   const double f_tol = options_.vertical_tolerance * load_N;
   // Elastic: Fz(delta = 0) is the rigid contour at z(pg), known < Wz. The
   // flat alone carrying Wz bounds delta from above (the arcs add support).
@@ -395,9 +395,9 @@ WheelResult WheelModel::SolveElastic(double load_N, double slip, double surface,
   // kMaxBracketDoublings steps. (The flat-alone deflection r - sqrt(r^2 -
   // a^2) rounds to 0 below a load of about 1e-4 N; doubling 0 never ended.)
   double lo = 0.0, f_lo = f_rigid_max;
-  double hi = std::min(std::max(HardSurfaceDeflection(tire_, load_N),
-                                std::ldexp(delta_hub, -kMaxBracketDoublings)),
-                       delta_hub);
+  double hi = std::min(
+      std::max(HardSurfaceDeflection(tire_, load_N), std::ldexp(delta_hub, -kMaxBracketDoublings)),
+      delta_hub);
   double f_hi = elastic(hi);
   for (int step = 0; step < kMaxBracketDoublings && f_hi < 0.0 && hi < delta_hub; ++step) {
     lo = hi;

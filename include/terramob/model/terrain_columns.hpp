@@ -79,8 +79,9 @@ void SetTerrainFieldValue(TerrainParams* terrain, const std::string& column, dou
 
 /// Unit and meaning of a numeric terrain column (listings, `terrains --show`).
 struct TerrainColumnInfo {
-  std::string name;       ///< file column name, e.g. "phi_deg"
-  std::string identifier; ///< its identifier alias, e.g. "kphi_kN_per_m_n2"; `name` when that is one
+  std::string name;  ///< file column name, e.g. "phi_deg"
+  std::string
+      identifier;  ///< its identifier alias, e.g. "kphi_kN_per_m_n2"; `name` when that is one
   std::string file_unit;  ///< unit in files, e.g. "deg"; "-" when unitless
   std::string si_unit;    ///< unit inside the library, e.g. "rad"; "-" when unitless
   double to_si = 1.0;     ///< [SI unit / file unit] SI value = file value * to_si

@@ -163,8 +163,8 @@ class UnitSampler {
   struct Varied {
     std::string column;  ///< terrain column, or slope_pct
     bool is_slope = false;
-    Marginal marginal;       ///< resolved about the unit's value
-    std::size_t source = 0;  ///< its index among the constructor's uncertainties
+    Marginal marginal;        ///< resolved about the unit's value
+    std::size_t source = 0;   ///< its index among the constructor's uncertainties
     double unit_value = 0.0;  ///< the unit's value (file units)
     std::size_t index = 0;    ///< a terrain column's index in TerrainNumericColumns()
   };
@@ -172,7 +172,8 @@ class UnitSampler {
   TerrainParams terrain_;
   double slope_pct_ = 0.0;
   std::vector<Varied> varied_;
-  std::vector<double> lower_;  ///< the copula's lower Cholesky factor over varied_; empty: independent
+  std::vector<double>
+      lower_;  ///< the copula's lower Cholesky factor over varied_; empty: independent
   std::size_t uncertainty_count_ = 0;
   bool terrain_varies_ = false;
 };
@@ -204,8 +205,8 @@ std::string ConfidenceName(double confidence);
 /// One unit to sample.
 struct UqUnit {
   std::string unit_id;
-  TerrainParams terrain;   ///< validated
-  double slope_pct = 0.0;  ///< [%] uphill positive
+  TerrainParams terrain;                       ///< validated
+  double slope_pct = 0.0;                      ///< [%] uphill positive
   std::optional<double> rms_m = std::nullopt;  ///< [m] roughness, for the ride limit (S4)
   std::optional<double> speed_limit_m_per_s = std::nullopt;  ///< [m/s] the unit's speed limit (S4)
   std::string terrain_id = "";  ///< the database id, or "inline" (written as given)

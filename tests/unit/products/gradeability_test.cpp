@@ -96,7 +96,9 @@ TEST_P(KrcGrade, EquilibriumIsTheSteepestSlopeWithDrawbarZero) {
     EXPECT_NEAR(g.grade_rule_pct, 100.0 * model.Solve(limit, 0.0).DrawbarCoeff(), 1e-4);
     // (b) is a root of DP(limit, alpha): DP = 0 there, < 0 just steeper, > 0 just gentler.
     const double alpha = g.grade_equilibrium_deg / kRadToDeg;
-    EXPECT_NEAR(model.Solve(limit, alpha).DrawbarCoeff(), 0.0, 2.0 * GradeabilityOptions{}.drawbar_tolerance) << limit;
+    EXPECT_NEAR(model.Solve(limit, alpha).DrawbarCoeff(), 0.0,
+                2.0 * GradeabilityOptions{}.drawbar_tolerance)
+        << limit;
     EXPECT_LT(model.Solve(limit, alpha + 0.002).DrawbarCoeff(), 0.0);
     EXPECT_GT(model.Solve(limit, alpha - 0.002).DrawbarCoeff(), 0.0);
     EXPECT_NEAR(g.grade_equilibrium_pct, 100.0 * std::tan(alpha), 1e-9);
@@ -208,7 +210,8 @@ TEST(Gradeability, AxleLiftOffBeforeTractionLimitIsTheEdge) {
   ASSERT_EQ(g.status, VehicleStatus::kOk);
   EXPECT_EQ(g.reason, "axle-lift-off");
   const double edge_deg = std::atan((v.Wheelbase() - v.cg_x_m) / v.cg_height_m) * kRadToDeg;
-  EXPECT_NEAR(g.grade_equilibrium_deg, edge_deg, 2.0 * GradeabilityOptions{}.angle_tolerance_rad * kRadToDeg);
+  EXPECT_NEAR(g.grade_equilibrium_deg, edge_deg,
+              2.0 * GradeabilityOptions{}.angle_tolerance_rad * kRadToDeg);
   EXPECT_LE(g.grade_equilibrium_deg, edge_deg + 1e-9);
   EXPECT_NEAR(g.grade_rule_pct, 93.5, 1e-4);  // the rule knows nothing of lift-off
 }

@@ -147,7 +147,8 @@ double SpearmanRank(const std::vector<double>& x, const std::vector<double>& y) 
   const auto ranks = [](const std::vector<double>& v) {
     std::vector<std::size_t> order(v.size());
     for (std::size_t k = 0; k < v.size(); ++k) order[k] = k;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return v[a] < v[b]; });
     std::vector<double> rank(v.size());
     for (std::size_t k = 0; k < order.size(); ++k) rank[order[k]] = static_cast<double>(k);
     return rank;
@@ -240,8 +241,8 @@ TEST(UnitSampler, ARelativeRangeAboutZeroOrAModeOutsideItsRangeNamesTheUnit) {
   slope.pm_pct = 20.0;
   EXPECT_THAT(
       [&] { CheckUncertaintiesApply("unit 'flat'", testing::KrcCgsDry0605(), 0.0, {slope}); },
-      ThrowsMessage<InputError>(AllOf(HasSubstr("unit 'flat'"), HasSubstr("pm_pct 20"),
-                                      HasSubstr("is 0"))));
+      ThrowsMessage<InputError>(
+          AllOf(HasSubstr("unit 'flat'"), HasSubstr("pm_pct 20"), HasSubstr("is 0"))));
   ParameterUncertainty tri = Uncertain("slope_pct", Distribution::kTriangular, 0.0);
   tri.min = 0.0;
   tri.max = 5.0;  // mode: the unit's slope 10
@@ -367,8 +368,7 @@ TEST(FitUncertainty, ARelativeSpreadAboutZeroIsAProblemANoneSpreadIsNot) {
   std::string why;
   TerrainParams sand = testing::KrcCgsDry0605();
   sand.cohesion_Pa = 0.0;
-  EXPECT_EQ(FitUncertainty(sand, 0.0, Spread("slope_pct", 0.2), &why),
-            UncertaintyFit::kZeroValue);
+  EXPECT_EQ(FitUncertainty(sand, 0.0, Spread("slope_pct", 0.2), &why), UncertaintyFit::kZeroValue);
   EXPECT_THAT(why, HasSubstr("the unit's slope_pct is 0"));
   EXPECT_EQ(FitUncertainty(sand, 0.0, Spread("slope_pct", 0.0), &why), UncertaintyFit::kApplies);
   EXPECT_EQ(FitUncertainty(sand, 5.0, Spread("slope_pct", 0.2), &why), UncertaintyFit::kApplies);
@@ -381,12 +381,14 @@ TEST(FitUncertainty, ARelativeSpreadAboutZeroIsAProblemANoneSpreadIsNot) {
 TEST(CheckUncertaintiesApply, NamesTheUnitTheParameterAndWhyOrNotesASkip) {
   const TerrainParams keq = testing::KrcFgsDry0605();
   EXPECT_THAT(
-      [&] { CheckUncertaintiesApply("units.csv:3: unit 'steep'", keq, 10.0,
-                                    {Spread("kphi_kN_per_m^(n+2)", 0.3)}); },
-      ThrowsMessage<InputError>(AllOf(
-          StartsWith("units.csv:3: unit 'steep': u.csv:2: field 'parameter' = "
-                     "'kphi_kN_per_m^(n+2)': expected a parameter the unit's terrain uses"),
-          HasSubstr("use keq_kN_per_m^(n+2)"))));
+      [&] {
+        CheckUncertaintiesApply("units.csv:3: unit 'steep'", keq, 10.0,
+                                {Spread("kphi_kN_per_m^(n+2)", 0.3)});
+      },
+      ThrowsMessage<InputError>(
+          AllOf(StartsWith("units.csv:3: unit 'steep': u.csv:2: field 'parameter' = "
+                           "'kphi_kN_per_m^(n+2)': expected a parameter the unit's terrain uses"),
+                HasSubstr("use keq_kN_per_m^(n+2)"))));
   const std::vector<std::string> notes = CheckUncertaintiesApply(
       "unit 'steep'", keq, 10.0,
       {Spread("kphi_kN_per_m^(n+2)", 0.3, true), Spread("keq_kN_per_m^(n+2)", 0.3)});
@@ -493,8 +495,7 @@ TEST_F(UqFixture, KphiOnAKeqFormSoilIsAnInputErrorNotAProbabilityWithoutSpread) 
                                  {Spread("kphi_kN_per_m^(n+2)", 0.3)}, options);
       },
       ThrowsMessage<InputError>(AllOf(StartsWith("unit 'steep': u.csv:2:"),
-                                      HasSubstr("kphi_kN_per_m^(n+2)"),
-                                      HasSubstr("is keq-form"))));
+                                      HasSubstr("kphi_kN_per_m^(n+2)"), HasSubstr("is keq-form"))));
 }
 
 TEST_F(UqFixture, ZeroUncertaintyEqualsTheDeterministicVerdict) {

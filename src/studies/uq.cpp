@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/number_format.hpp"
+#include "studies/level_start.hpp"
 #include "terramob/core/error.hpp"
 #include "terramob/model/terrain_columns.hpp"
 #include "terramob/numerics/parallel_for.hpp"
@@ -89,8 +90,9 @@ struct UnitWork {
   std::unique_ptr<VehicleModel> model;  ///< the unit's own terrain
   SlopeHoldLevel level;                 ///< its level states at the slip limit
   std::unique_ptr<UnitSampler> sampler;
-  std::string invalid;                 ///< the model's refusal of the unit's terrain, if any
-  std::vector<double> dp;              ///< the rule's (DP/W)_slope per sample, -inf when not mobile
+  LevelStart level_start;  ///< where a sample's level state starts, when the terrain varies
+  std::string invalid;     ///< the model's refusal of the unit's terrain, if any
+  std::vector<double> dp;  ///< the rule's (DP/W)_slope per sample, -inf when not mobile
   std::vector<double> dp_equilibrium;  ///< D(alpha) per sample, -inf when no slope state is mobile
   std::vector<UqSample> details;       ///< with UqOptions::keep_samples
   std::vector<double> speed;           ///< [m/s] v_smg per sample, 0 when NoGo (with the speed)
@@ -120,6 +122,11 @@ void PrepareUnit(const UqContext& context, const std::vector<ParameterUncertaint
   work->level = SolveGoNoGoLevel(*work->model, options.slip_limit);
   work->sampler =
       std::make_unique<UnitSampler>(work->unit->terrain, work->unit->slope_pct, uncertainties);
+  if (work->sampler->terrain_varies()) {
+    work->level_start =
+        LevelStart(context.vehicle, context.model_options, work->unit->terrain,
+                   work->level.at_limit, options.slip_limit, work->sampler->TerrainSpreads());
+  }
   work->dp.assign(static_cast<std::size_t>(options.samples), 0.0);
   work->dp_equilibrium.assign(static_cast<std::size_t>(options.samples), 0.0);
   if (options.keep_samples) work->details.assign(static_cast<std::size_t>(options.samples), {});
@@ -165,10 +172,12 @@ void EvaluateSample(const UqContext& context, const UnitWork& work, const Terrai
   }
   const VehicleModel model(context.vehicle, terrain, context.model_options);
   // As EvaluateGoNoGo(model, slope_pct, slip_limit), keeping the level
-  // states, started from the unit's nominal state (the same within the
-  // solver tolerances; every thread and rank starts from the same state).
-  const SlopeHoldLevel level =
-      SolveGoNoGoLevel(model, context.options.slip_limit, work.level.at_limit);
+  // states, started from the unit's nominal state carried to the drawn
+  // terrain (level_start.hpp: the same within the solver tolerances; every
+  // thread and rank starts from the same state).
+  VehicleState start;
+  work.level_start.Predict(terrain, &start);
+  const SlopeHoldLevel level = SolveGoNoGoLevel(model, context.options.slip_limit, start);
   JudgeSample(context, work, model, level, slope_pct, out);
 }
 
@@ -479,6 +488,16 @@ std::vector<std::optional<double>> UnitSampler::DrawnValues(const TerrainParams&
         v.is_slope ? std::optional<double>(slope_pct) : GetTerrainField(terrain, v.column);
   }
   return values;
+}
+
+std::vector<UnitSampler::TerrainSpread> UnitSampler::TerrainSpreads() const {
+  std::vector<TerrainSpread> spreads;
+  for (const Varied& v : varied_) {
+    if (v.is_slope) continue;
+    spreads.push_back(
+        {v.index, v.marginal.FromStandardNormal(-1.0), v.marginal.FromStandardNormal(1.0)});
+  }
+  return spreads;
 }
 
 bool UnitSampler::IsUnitTerrain(const TerrainParams& drawn) const {

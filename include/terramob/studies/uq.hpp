@@ -154,6 +154,18 @@ class UnitSampler {
   std::vector<std::optional<double>> DrawnValues(const TerrainParams& terrain,
                                                  double slope_pct) const;
 
+  /// A terrain parameter this sampler draws, by the values of its law at the
+  /// normal scores -1 and +1 (file units): the spread a sample's level state
+  /// is predicted over (level_start.hpp).
+  struct TerrainSpread {
+    std::size_t index = 0;  ///< the column's index in TerrainNumericColumns()
+    double below = 0.0;     ///< the law's value at the score -1
+    double above = 0.0;     ///< the law's value at the score +1
+  };
+  /// The terrain parameters drawn (not the slope), in the order of the
+  /// constructor's uncertainties.
+  std::vector<TerrainSpread> TerrainSpreads() const;
+
   /// True when a terrain from Draw is the unit's own: every terrain
   /// parameter drew the unit's value (a cv of 0 does), which Draw then leaves
   /// as the unit had it, to the last bit.

@@ -8,10 +8,18 @@ a number (statuses, GO/NOGO, reasons, limited_by, headers) must be equal;
 numbers must agree within the tolerance of their column:
 
   rut and other depths (columns ending in _m)         1e-7 absolute [m]
+  the same in cm (columns ending in _cm or with _cm_) 1e-5 absolute [cm]
   coefficients per weight (*coeff*, margin)           1e-6 absolute
-  grade_rule_90_pct (100 DP/W)                        1e-4 absolute [%]
+  grades in % (grade_rule_90_pct = 100 DP/W; grade_equilibrium_pct and
+    the report's equilibrium_pct_*, whose root search stops at 1e-5 in
+    DP/W, about 1e-3 %)                               1e-4 absolute [%]
   speed_kmh and speed_kmh_* (the speed search's tolerance
     kSpeedTol = 1e-4 m/s, products/speed_made_good.hpp) 3.6e-4 absolute [km/h]
+  an axle's load, forces and torque (axleK_..._N, axleK_..._Nm): the V3
+    tolerance in force, 1e-6 of the row's summed axle loads (~W) [N, N m]
+    (an axle's load is V3's DP times h/L, and its forces follow it:
+    docs/MODEL.md V3)
+  coordinates in an SVG figure (printed to 0.01)      0.01 absolute
   every other number                                  1e-6 relative (floor 1e-9)
 
 CSV files are compared cell by cell by column name; other text files token
@@ -28,17 +36,37 @@ import re
 import sys
 
 
-def tolerance(column):
+AXLE_FORCE = re.compile(r"^axle\d+_\w+_(n|nm)$")
+
+
+def tolerance(column, row_load_N=None):
     name = column.lower()
     if name.endswith("_m"):
         return ("abs", 1e-7)
+    if name.endswith("_cm") or "_cm_" in name:
+        return ("abs", 1e-5)
     if "coeff" in name or name == "margin":
         return ("abs", 1e-6)
-    if name == "grade_rule_90_pct":
+    if name in ("grade_rule_90_pct", "grade_equilibrium_pct") or name.startswith("equilibrium_pct"):
         return ("abs", 1e-4)
     if name.startswith("speed_kmh"):
         return ("abs", 3.6e-4)
+    if row_load_N and AXLE_FORCE.match(name):
+        return ("abs", 1e-6 * row_load_N)
+    if name == "svg":
+        return ("abs", 0.01 + 1e-9)
     return ("rel", 1e-6)
+
+
+def row_load(header, row):
+    """Sum of the row's axle loads (axleK_load_N) [N], None without them."""
+    total = 0.0
+    for k, column in enumerate(header):
+        if re.match(r"^axle\d+_load_N$", column) and k < len(row):
+            value = number(row[k])
+            if value is not None and math.isfinite(value):
+                total += abs(value)
+    return total or None
 
 
 def number(text):
@@ -67,8 +95,8 @@ class Report:
         self.failures = []
         self.largest = {}  # (file, column) -> (diff, ratio)
 
-    def number(self, where, column, a, b):
-        kind, limit = tolerance(column)
+    def number(self, where, column, a, b, row_load_N=None):
+        kind, limit = tolerance(column, row_load_N)
         diff, ratio = excess(kind, limit, a, b)
         key = (where, column)
         if diff > self.largest.get(key, (0.0, 0.0))[0]:
@@ -76,13 +104,13 @@ class Report:
         if not ratio <= 1.0:
             self.failures.append(f"{where}: {column}: {a!r} against {b!r}")
 
-    def cell(self, where, column, a, b):
+    def cell(self, where, column, a, b, row_load_N=None):
         x, y = number(a), number(b)
         if x is None or y is None:
             if a != b:
                 self.failures.append(f"{where}: {column}: '{a}' against '{b}'")
             return
-        self.number(where, column, x, y)
+        self.number(where, column, x, y, row_load_N)
 
 
 def compare_csv(name, old, new, report):
@@ -101,9 +129,10 @@ def compare_csv(name, old, new, report):
         if len(a) != len(b):
             report.failures.append(f"{name}:{line}: cell count differs")
             continue
+        load = row_load(header, a)
         for k, (x, y) in enumerate(zip(a, b)):
             column = header[k] if k < len(header) else f"column {k + 1}"
-            report.cell(f"{name}:{line}", column, x, y)
+            report.cell(f"{name}:{line}", column, x, y, load)
 
 
 TOKEN = re.compile(r"[\s,|=]+")
@@ -117,8 +146,9 @@ def compare_text(name, old, new, report):
     if len(a) != len(b):
         report.failures.append(f"{name}: {len(a)} tokens against {len(b)}")
         return
+    column = "svg" if name.endswith(".svg") else "text"
     for x, y in zip(a, b):
-        report.cell(name, "text", x.rstrip("%;:)").lstrip("("), y.rstrip("%;:)").lstrip("("))
+        report.cell(name, column, x.rstrip("%;:)").lstrip("("), y.rstrip("%;:)").lstrip("("))
 
 
 def files_of(root):

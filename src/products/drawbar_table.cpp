@@ -150,6 +150,10 @@ void FillHint(const std::vector<VehicleState>& rows, const Extrapolation& e, Veh
     WheelResult& wheel = axle.wheel;
     wheel.load_N = PositiveExtrapolate(
         e, rows, [k](const VehicleState& r) { return r.axles[k].wheel.load_N; });
+    // The force the extrapolated unknown carries: each row's unknown and
+    // force lie on that row's balance curve (W8, "Warm starts").
+    wheel.vertical_N = PositiveExtrapolate(
+        e, rows, [k](const VehicleState& r) { return r.axles[k].wheel.vertical_N; });
     if (wheel.mode == WheelMode::kRigid) {
       wheel.sinkage_m = PositiveExtrapolate(
           e, rows, [k](const VehicleState& r) { return r.axles[k].wheel.sinkage_m; });

@@ -93,6 +93,9 @@ void LevelStart::Predict(const TerrainParams& drawn, VehicleState* start) const 
       s.wheel.load_N +=
           Correction(n.wheel.load_N, w_below, l.wheel.load_N, w_above, h.wheel.load_N);
       if (l.wheel.mode != n.wheel.mode || h.wheel.mode != n.wheel.mode) continue;
+      // The unknown with the force it carries (W8, "Warm starts").
+      s.wheel.vertical_N +=
+          Correction(n.wheel.vertical_N, w_below, l.wheel.vertical_N, w_above, h.wheel.vertical_N);
       s.wheel.sinkage_m +=
           Correction(n.wheel.sinkage_m, w_below, l.wheel.sinkage_m, w_above, h.wheel.sinkage_m);
       s.wheel.deflection_m += Correction(n.wheel.deflection_m, w_below, l.wheel.deflection_m,
@@ -105,6 +108,7 @@ void LevelStart::Predict(const TerrainParams& drawn, VehicleState* start) const 
     AxleState& s = start->axles[k];
     s.load_N = PositiveOr(s.load_N, n.load_N);
     s.wheel.load_N = PositiveOr(s.wheel.load_N, n.wheel.load_N);
+    s.wheel.vertical_N = PositiveOr(s.wheel.vertical_N, n.wheel.vertical_N);
     s.wheel.sinkage_m = PositiveOr(s.wheel.sinkage_m, n.wheel.sinkage_m);
     if (n.wheel.mode == WheelMode::kElastic) {
       s.wheel.deflection_m = PositiveOr(s.wheel.deflection_m, n.wheel.deflection_m);

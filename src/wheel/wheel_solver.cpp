@@ -61,10 +61,17 @@ class VerticalBalance {
   int evaluations_ = 0;
 };
 
+/// [N] Wz - Fz(x0) for a warm start at `load_N` from `hint`: the load change
+/// from the force the hint's unknown x0 carries (its load within the
+/// vertical tolerance), so that the first trial is the Newton step onto the
+/// new load whatever the hint's own residual.
+double HintForceChange(double load_N, const WheelResult& hint) { return load_N - hint.vertical_N; }
+
 /// Secant steps from a previous solution x0 with its slope dFz/dx, staying
 /// inside the mode's domain (lo, hi); Brent once the root is bracketed.
-/// x0 carried the previous load, so the first trial is its Newton step for
-/// the load change, x0 + dWz / slope (x0 itself if that leaves the domain).
+/// x0 carried the force Fz(x0) (HintForceChange), so the first trial is its
+/// Newton step onto the new load, x0 + (Wz - Fz(x0)) / slope (x0 itself if
+/// that leaves the domain).
 /// False when a step leaves the domain (the mode may have changed) or the
 /// search stalls: the caller then solves from scratch.
 template <typename F>
@@ -294,7 +301,7 @@ WheelResult WheelModel::SolveWheel(double load_N, double slip, double slope_rad,
   // since Fz is monotone in the unknown (no mode test needed).
   RootResult root;
   if (hint && hint->status == WheelStatus::kOk && hint->balance_slope > 0.0) {
-    const double load_change = load_N - hint->load_N;
+    const double load_change = HintForceChange(load_N, *hint);
     // Converged at the first trial, a solve has no secant of its own: the
     // hint's slope stays the estimate for the next warm start.
     auto keep_slope = [&](WheelResult out) {
@@ -354,8 +361,8 @@ WheelResult WheelModel::SolveWongReece(double load_N, double slip, const Contact
     RootResult root;
     if (hint && hint->status == WheelStatus::kOk && hint->balance_slope > 0.0 &&
         hint->mode == WheelMode::kElastic &&
-        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, load_N - hint->load_N, 0.0,
-                  delta_hub, f_tol, options_.max_evaluations, &root)) {
+        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, HintForceChange(load_N, *hint),
+                  0.0, delta_hub, f_tol, options_.max_evaluations, &root)) {
       WheelResult out = FinishMode(load_N, slip, surface, z_pg, root.x, elastic, true);
       if (out.balance_slope == 0.0) out.balance_slope = hint->balance_slope;
       return out;
@@ -366,8 +373,8 @@ WheelResult WheelModel::SolveWongReece(double load_N, double slip, const Contact
   RootResult root;
   if (hint && hint->status == WheelStatus::kOk && hint->balance_slope > 0.0 &&
       hint->mode == WheelMode::kRigid &&
-      WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, load_N - hint->load_N, surface,
-                hub_depth, f_tol, options_.max_evaluations, &root)) {
+      WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, HintForceChange(load_N, *hint),
+                surface, hub_depth, f_tol, options_.max_evaluations, &root)) {
     WheelResult out = FinishMode(load_N, slip, surface, root.x, 0.0, rigid, true);
     if (out.balance_slope == 0.0) out.balance_slope = hint->balance_slope;
     return out;
@@ -456,6 +463,7 @@ WheelResult WheelModel::Finish(double load_N, double slip, double surface_m, dou
   out.residual_rut_m = c.residual_rut_m;
   out.evaluations = evaluations;
   out.balance_slope = balance_slope;
+  out.vertical_N = c.vertical_N;
   if (!converged) {
     out.status = WheelStatus::kNotConverged;
   } else if (c.hub_reached || z0 >= tire_.radius_m) {

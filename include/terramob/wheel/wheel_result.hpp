@@ -48,6 +48,10 @@ struct WheelResult {
   /// [N/m] dFz/d(unknown) at the solution (unknown: z0 rigid, delta elastic),
   /// for warm starts; 0 when unknown.
   double balance_slope = 0.0;
+  /// [N] Fz, the vertical force the contact carries at the solution: Wz
+  /// within the vertical tolerance. A warm start from this wheel takes its
+  /// Newton step from Fz, not Wz (MODEL.md W8, "Warm starts").
+  double vertical_N = 0.0;
 };
 
 }  // namespace terramob

@@ -113,7 +113,9 @@ TEST(WarmStart, SavesIterationsAndWheelEvaluations) {
   // point's DP and wheels alone the table took 214 V3 iterations and 1,334
   // wheel solves plus contact evaluations; from the polynomial through up to
   // five points 110 and 654 (790 with the wheels of the previous point as
-  // they are, 703 with the wheels carried by a line).
+  // they are, 703 with the wheels carried by a line); with the force each
+  // carried wheel unknown carries carried too (MODEL.md W8, "Warm starts"),
+  // 583.
   const VehicleParams fed_alpha = ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
   const VehicleModel model(fed_alpha, Db().Find("krc_cgs_dry_2018_06_29"));
   int iterations = 0;
@@ -123,7 +125,21 @@ TEST(WarmStart, SavesIterationsAndWheelEvaluations) {
     work += row.wheel_evaluations;
   }
   EXPECT_LE(iterations, 130);
-  EXPECT_LE(work, 740);
+  EXPECT_LE(work, 620);
+}
+
+TEST(WarmStart, AFineSlipListTakesOneEvaluationPerWheelMostly) {
+  // 0.5..0.6 by 1e-4 on CGS dry 29 June (the 10,000-slip run's step): one V3
+  // residual per point; 5.5 wheel solves plus contact evaluations per point
+  // with the wheels' load carried, 4.7 with the force their unknowns carry
+  // (the least is 4: two wheel solves of one evaluation each).
+  const VehicleParams fed_alpha = ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
+  const VehicleModel model(fed_alpha, Db().Find("krc_cgs_dry_2018_06_29"));
+  const std::vector<VehicleState> rows =
+      ComputeDrawbarTable(model, MakeSlipRange(0.5, 0.6, 1e-4), 0.0);
+  long work = 0;
+  for (const VehicleState& row : rows) work += row.wheel_evaluations;
+  EXPECT_LT(static_cast<double>(work) / static_cast<double>(rows.size()), 5.0);
 }
 
 // Every field of two states, to the last bit.

@@ -389,8 +389,8 @@ TEST(WheelSolver, CompactionResistanceIsNeverNegative) {
                   if (w->status != WheelStatus::kOk) continue;
                   ++solved;
                   EXPECT_GE(w->compaction_resistance_N, -kQuadratureRcTol * w->load_N)
-                      << "n " << n << " kphi " << kphi << " k0 " << k0 << " Au " << au
-                      << " slip " << slip << " load " << w->load_N << " rigid " << rigid;
+                      << "n " << n << " kphi " << kphi << " k0 " << k0 << " Au " << au << " slip "
+                      << slip << " load " << w->load_N << " rigid " << rigid;
                   EXPECT_LE(w->drawbar_N, w->thrust_N + kQuadratureRcTol * w->load_N);
                 }
               }
@@ -459,6 +459,30 @@ TEST(WheelSolverWarmStart, PredictsTheLoadChangeAndKeepsTheSlope) {
   }
 }
 
+// The Newton step of a warm start is taken from the force the hint's
+// unknown carries (WheelResult::vertical_N), not from the load it was
+// solved for (MODEL.md W8, "Warm starts"): a hint whose load says 1 % more
+// than its unknown carries starts at that unknown, and the same load is met
+// at the first trial; a step from the load field would miss it by 1 %.
+TEST(WheelSolverWarmStart, StepsFromTheForceTheHintCarries) {
+  for (const TerrainParams& terrain : {testing::KrcCgsDry0605(), testing::KrcFgsWet0605()}) {
+    for (double load : {13922.0, 20000.0}) {  // rigid and elastic
+      const WheelModel model(terrain, testing::FedAlphaTire(), 0.4064);
+      const WheelResult previous = model.Solve(load, 0.30);
+      ASSERT_EQ(previous.status, WheelStatus::kOk);
+      EXPECT_NEAR(previous.vertical_N, load, 1e-7 * load) << terrain.id << " " << load;
+      WheelResult hint = previous;
+      hint.load_N = 1.01 * load;
+      const WheelResult again = model.Solve(load, 0.30, {}, &hint);
+      EXPECT_EQ(again.evaluations, 1) << terrain.id << " " << load;
+      // The same unknown to what the vertical tolerance leaves of it.
+      const double known_to = 1e-7 * load / previous.balance_slope;
+      EXPECT_NEAR(again.sinkage_m, previous.sinkage_m, known_to);
+      EXPECT_NEAR(again.deflection_m, previous.deflection_m, known_to);
+    }
+  }
+}
+
 // ---- Wong-Reece distribution (MODEL.md W2b) ----
 
 WheelOptions WongReeceOptions(TireModeSelection mode = TireModeSelection::kAuto) {
@@ -474,7 +498,8 @@ struct PyTerramechanicsRow {
 };
 
 std::vector<PyTerramechanicsRow> ReadPyTerramechanicsRows() {
-  std::ifstream in(std::string(TERRAMOB_SOURCE_DIR) + "/tests/data/wong_reece_pyterramechanics.csv");
+  std::ifstream in(std::string(TERRAMOB_SOURCE_DIR) +
+                   "/tests/data/wong_reece_pyterramechanics.csv");
   std::vector<PyTerramechanicsRow> rows;
   std::string line;
   bool header = true;
@@ -556,7 +581,8 @@ TEST(WheelSolverWongReece, RigidSinkageGrowsWithSlip) {
     EXPECT_GT(w.sinkage_m, previous) << slip;
     previous = w.sinkage_m;
   }
-  EXPECT_GT(model.Solve(kFedWheelLoad, 1.0).sinkage_m, 1.3 * model.Solve(kFedWheelLoad, 0.1).sinkage_m);
+  EXPECT_GT(model.Solve(kFedWheelLoad, 1.0).sinkage_m,
+            1.3 * model.Solve(kFedWheelLoad, 0.1).sinkage_m);
   EXPECT_LT(depth.Solve(kFedWheelLoad, 1.0).sinkage_m, depth.Solve(kFedWheelLoad, 0.1).sinkage_m);
 }
 
@@ -596,11 +622,11 @@ TEST(WheelSolverWongReece, ElasticTireKeepsItsFlatAndTheModeOfW1) {
     EXPECT_NEAR(b.drawbar_N, a.drawbar_N, 1e-6 * kFedWheelLoad);
   }
   // The FED-Alpha front wheel on CGS dry is rigid (W1): there the option acts.
-  const WheelResult a = WheelModel(KrcCgsDry0605(), FedAlphaTire(), kFedClearance)
-                            .Solve(kFedWheelLoad, 0.2);
-  const WheelResult b = WheelModel(KrcCgsDry0605(), FedAlphaTire(), kFedClearance,
-                                   WongReeceOptions())
-                            .Solve(kFedWheelLoad, 0.2);
+  const WheelResult a =
+      WheelModel(KrcCgsDry0605(), FedAlphaTire(), kFedClearance).Solve(kFedWheelLoad, 0.2);
+  const WheelResult b =
+      WheelModel(KrcCgsDry0605(), FedAlphaTire(), kFedClearance, WongReeceOptions())
+          .Solve(kFedWheelLoad, 0.2);
   ASSERT_EQ(a.mode, WheelMode::kRigid);
   EXPECT_EQ(b.mode, WheelMode::kRigid);
   EXPECT_GT(b.sinkage_m, a.sinkage_m);
@@ -647,10 +673,9 @@ namespace {
 // expansion"). The CTest TIMEOUT of the *Termination suites (60 s) fails a
 // hang.
 TEST(WheelSolverTermination, TinyLoadsOnTheElasticBranchEnd) {
-  const TerrainDatabase db =
-      TerrainDatabase::LoadFile(TERRAMOB_SOURCE_DIR "/tests/data/solver_termination_db/terrains.csv");
-  const VehicleParams six_axle =
-      ReadVehicleFile(TERRAMOB_SOURCE_DIR "/tests/data/six_axle.ini");
+  const TerrainDatabase db = TerrainDatabase::LoadFile(
+      TERRAMOB_SOURCE_DIR "/tests/data/solver_termination_db/terrains.csv");
+  const VehicleParams six_axle = ReadVehicleFile(TERRAMOB_SOURCE_DIR "/tests/data/six_axle.ini");
   const TireParams& tire = six_axle.axles[0].tire;
   const WheelModel model(db.Find("stiff_cohesive"), tire, six_axle.ground_clearance_m);
   ASSERT_EQ(HardSurfaceDeflection(tire, 2.0753453683704627e-05), 0.0);

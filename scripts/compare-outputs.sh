@@ -10,9 +10,11 @@
 # Exits 1 and lists the files that differ; 0 when every output is identical.
 # With --tolerance, files that differ are compared number by number
 # (scripts/compare-numbers.py: DP/W and other coefficients within 1e-6, depths
-# within 1e-7 m, other numbers within 1e-6 relative, text equal): for two
-# builds meant to agree to the solver tolerances, such as the vector and the
-# scalar evaluation of the contact integrals (docs/MODEL.md W8).
+# within 1e-7 m, grades within 1e-4 %, speeds within 3.6e-4 km/h, axle forces
+# within 1e-6 of the row's summed axle loads, other numbers within 1e-6
+# relative, text equal): for two builds meant to agree to the solver
+# tolerances, such as the vector and the scalar evaluation of the contact
+# integrals (docs/MODEL.md W8).
 set -euo pipefail
 
 tolerance=0

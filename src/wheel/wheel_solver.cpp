@@ -64,8 +64,11 @@ class VerticalBalance {
 /// [N] Wz - Fz(x0) for a warm start at `load_N` from `hint`: the load change
 /// from the force the hint's unknown x0 carries (its load within the
 /// vertical tolerance), so that the first trial is the Newton step onto the
-/// new load whatever the hint's own residual.
-double HintForceChange(double load_N, const WheelResult& hint) { return load_N - hint.vertical_N; }
+/// new load whatever the hint's own residual. A hint without that force (a
+/// result built by hand) steps from its load.
+double HintForceChange(double load_N, const WheelResult& hint) {
+  return load_N - (hint.vertical_N > 0.0 ? hint.vertical_N : hint.load_N);
+}
 
 /// Secant steps from a previous solution x0 with its slope dFz/dx, staying
 /// inside the mode's domain (lo, hi); Brent once the root is bracketed.

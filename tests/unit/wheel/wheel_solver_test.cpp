@@ -483,6 +483,18 @@ TEST(WheelSolverWarmStart, StepsFromTheForceTheHintCarries) {
   }
 }
 
+// A hint without the force its unknown carries (vertical_N 0: a result
+// built by hand) steps from its load, as before that field: a 0.01 % load
+// change is met at the first trial.
+TEST(WheelSolverWarmStart, AHintWithoutItsForceStepsFromItsLoad) {
+  const WheelModel model(testing::KrcCgsDry0605(), testing::FedAlphaTire(), 0.4064);
+  WheelResult hint = model.Solve(13922.0, 0.30);
+  hint.vertical_N = 0.0;
+  const WheelResult changed = model.Solve(13922.0 * 1.0001, 0.30, {}, &hint);
+  ASSERT_EQ(changed.status, WheelStatus::kOk);
+  EXPECT_EQ(changed.evaluations, 1);
+}
+
 // ---- Wong-Reece distribution (MODEL.md W2b) ----
 
 WheelOptions WongReeceOptions(TireModeSelection mode = TireModeSelection::kAuto) {

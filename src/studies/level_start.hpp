@@ -25,8 +25,10 @@ namespace terramob {
 class LevelStart {
  public:
   /// Nothing to start from yet: Predict gives a default state (build one
-  /// with the constructor below before predicting).
+  /// with a constructor below before predicting).
   LevelStart() = default;
+  /// The nominal state alone: Predict gives it for every terrain.
+  explicit LevelStart(const VehicleState& nominal) : nominal_(nominal) {}
   /// From the unit's mobile nominal level state at `slip_limit` on
   /// `unit_terrain`: solves, started from it, the level states at the
   /// other two values of each spread (2 solves per parameter). A parameter

@@ -22,6 +22,9 @@ namespace {
 
 constexpr double kMaxAbsSlopePct = 1000.0;             // as go_nogo.hpp: (-1000, 1000) %
 constexpr double kTwoPi = 6.283185307179586476925287;  // 2 pi
+// Samples per drawn terrain parameter from which a unit's samples start
+// from the predicted state (PrepareUnit, level_start.hpp).
+constexpr std::uint64_t kSamplesPerStartParameter = 10;
 
 bool IsConeIndexColumn(const std::string& column) {
   const std::vector<std::string>& cone = ConeIndexNumericColumns();
@@ -122,10 +125,17 @@ void PrepareUnit(const UqContext& context, const std::vector<ParameterUncertaint
   work->level = SolveGoNoGoLevel(*work->model, options.slip_limit);
   work->sampler =
       std::make_unique<UnitSampler>(work->unit->terrain, work->unit->slope_pct, uncertainties);
-  if (work->sampler->terrain_varies()) {
-    work->level_start =
-        LevelStart(context.vehicle, context.model_options, work->unit->terrain,
-                   work->level.at_limit, options.slip_limit, work->sampler->TerrainSpreads());
+  // The predicted start costs 2 level solves per drawn terrain parameter
+  // and saves about a quarter of each sample's level solve (measured with 3
+  // parameters: +1.4 % at 20 samples, -10.9 % at 200; docs/PERFORMANCE.md):
+  // below kSamplesPerStartParameter samples per parameter the samples
+  // start from the nominal state itself.
+  const std::vector<UnitSampler::TerrainSpread> spreads = work->sampler->TerrainSpreads();
+  if (!spreads.empty() && options.samples >= kSamplesPerStartParameter * spreads.size()) {
+    work->level_start = LevelStart(context.vehicle, context.model_options, work->unit->terrain,
+                                   work->level.at_limit, options.slip_limit, spreads);
+  } else {
+    work->level_start = LevelStart(work->level.at_limit);
   }
   work->dp.assign(static_cast<std::size_t>(options.samples), 0.0);
   work->dp_equilibrium.assign(static_cast<std::size_t>(options.samples), 0.0);

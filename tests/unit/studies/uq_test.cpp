@@ -860,6 +860,31 @@ TEST_F(UqFixture, EverySampleIsTheGoNoGoOfItsTerrainWithinTheSolverTolerance) {
   EXPECT_LT(go, compared);  // both verdicts among the samples
 }
 
+TEST_F(UqFixture, FewSamplesStartFromTheNominalStateItself) {
+  // 20 samples of 3 drawn terrain parameters, below the 10 per parameter
+  // from which the predicted start pays (uq.cpp): each sample's level state
+  // is the one started from the unit's nominal state, to the last bit.
+  const auto uncertainties = ReadUncertaintyFile(kData + "uncertainty_cgs.csv");
+  const std::vector<UqUnit> units = {{"cgs", testing::KrcCgsDry0605(), 30.0}};
+  const std::vector<UqResult> results = WithSamples(units, uncertainties, 20, 8);
+  ASSERT_TRUE(results[0].status.ok()) << ToString(results[0].status);
+  const VehicleState nominal = SolveGoNoGoLevel(VehicleModel(vehicle_, units[0].terrain)).at_limit;
+  for (const UqSample& s : results[0].sample_details) {
+    TerrainParams terrain = units[0].terrain;
+    for (std::size_t k = 0; k < uncertainties.size(); ++k) {
+      if (s.values[k] && uncertainties[k].parameter != "slope_pct") {
+        SetTerrainFieldValue(&terrain, uncertainties[k].parameter, *s.values[k]);
+      }
+    }
+    const VehicleModel model(vehicle_, terrain);
+    const GoNoGoResult from_nominal =
+        EvaluateGoNoGo(model, SolveGoNoGoLevel(model, kGoNoGoSlip, nominal), s.slope_pct);
+    ASSERT_TRUE(s.dp_coeff_slope_rule);
+    EXPECT_EQ(*s.dp_coeff_slope_rule, from_nominal.dp_coeff_slope_rule);
+  }
+  EXPECT_EQ(results[0].sample_details.size(), 20u);
+}
+
 TEST_F(UqFixture, TheNewSummaryColumnsAreThoseOfTheSamples) {
   // phi 55 deg with cv 0.1 on one unit: about 1/3 of the draws beyond 60
   // deg are drawn again; the slope spread makes some samples NOGO.

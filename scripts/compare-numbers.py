@@ -58,14 +58,17 @@ def tolerance(column, row_load_N=None):
     return ("rel", 1e-6)
 
 
-def row_load(header, row):
-    """Sum of the row's axle loads (axleK_load_N) [N], None without them."""
+AXLE_LOAD = re.compile(r"^axle\d+_load_N$")
+
+
+def row_load(load_columns, row):
+    """Sum of the row's axle loads [N] (the cells at load_columns, a header's
+    axleK_load_N), None without them."""
     total = 0.0
-    for k, column in enumerate(header):
-        if re.match(r"^axle\d+_load_N$", column) and k < len(row):
-            value = number(row[k])
-            if value is not None and math.isfinite(value):
-                total += abs(value)
+    for k in load_columns:
+        value = number(row[k]) if k < len(row) else None
+        if value is not None and math.isfinite(value):
+            total += abs(value)
     return total or None
 
 
@@ -125,11 +128,12 @@ def compare_csv(name, old, new, report):
         report.failures.append(f"{name}: {len(rows_old)} rows against {len(rows_new)}")
         return
     header = rows_old[0]
+    load_columns = [k for k, column in enumerate(header) if AXLE_LOAD.match(column)]
     for line, (a, b) in enumerate(zip(rows_old[1:], rows_new[1:]), start=2):
         if len(a) != len(b):
             report.failures.append(f"{name}:{line}: cell count differs")
             continue
-        load = row_load(header, a)
+        load = row_load(load_columns, a)
         for k, (x, y) in enumerate(zip(a, b)):
             column = header[k] if k < len(header) else f"column {k + 1}"
             report.cell(f"{name}:{line}", column, x, y, load)

@@ -78,11 +78,11 @@ double HintForceChange(double load_N, const WheelResult& hint) {
 /// False when a step leaves the domain (the mode may have changed) or the
 /// search stalls: the caller then solves from scratch.
 template <typename F>
-bool WarmSolve(F& f, double x0, double slope, double load_change_N, double lo, double hi,
+bool WarmSolve(F& f, double x0, double slope, double force_change_N, double lo, double hi,
                double f_tol, int max_evaluations, RootResult* out) {
   constexpr int kMaxSecantSteps = 4;
   if (!(x0 > lo && x0 < hi)) return false;
-  const double predicted = x0 + load_change_N / slope;
+  const double predicted = x0 + force_change_N / slope;
   double xa = predicted > lo && predicted < hi ? predicted : x0;
   double fa = f(xa);
   if (std::fabs(fa) <= f_tol) {
@@ -304,7 +304,7 @@ WheelResult WheelModel::SolveWheel(double load_N, double slip, double slope_rad,
   // since Fz is monotone in the unknown (no mode test needed).
   RootResult root;
   if (hint && hint->status == WheelStatus::kOk && hint->balance_slope > 0.0) {
-    const double load_change = HintForceChange(load_N, *hint);
+    const double force_change = HintForceChange(load_N, *hint);
     // Converged at the first trial, a solve has no secant of its own: the
     // hint's slope stays the estimate for the next warm start.
     auto keep_slope = [&](WheelResult out) {
@@ -312,12 +312,12 @@ WheelResult WheelModel::SolveWheel(double load_N, double slip, double slope_rad,
       return out;
     };
     if (hint->mode == WheelMode::kRigid &&
-        WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, load_change, surface, z_rigid_max,
+        WarmSolve(rigid, hint->sinkage_m, hint->balance_slope, force_change, surface, z_rigid_max,
                   f_tol, options_.max_evaluations, &root)) {
       return keep_slope(FinishMode(load_N, slip, surface, root.x, 0.0, rigid, true));
     }
     if (hint->mode == WheelMode::kElastic && z_pg < hub_depth &&
-        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, load_change, 0.0, delta_hub,
+        WarmSolve(elastic, hint->deflection_m, hint->balance_slope, force_change, 0.0, delta_hub,
                   f_tol, options_.max_evaluations, &root)) {
       return keep_slope(FinishMode(load_N, slip, surface, z_pg, root.x, elastic, true));
     }

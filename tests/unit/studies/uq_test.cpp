@@ -401,6 +401,19 @@ TEST(CheckUncertaintiesApply, NamesTheUnitTheParameterAndWhyOrNotesASkip) {
   EXPECT_TRUE(UnitSampler(keq, 10.0, {Spread("keq_kN_per_m^(n+2)", 0.3)}).terrain_varies());
 }
 
+// The terrain a kept sample drew: the unit's with the drawn values set.
+TerrainParams DrawnTerrain(const TerrainParams& unit,
+                           const std::vector<ParameterUncertainty>& uncertainties,
+                           const UqSample& sample) {
+  TerrainParams terrain = unit;
+  for (std::size_t k = 0; k < uncertainties.size(); ++k) {
+    if (sample.values[k] && uncertainties[k].parameter != "slope_pct") {
+      SetTerrainFieldValue(&terrain, uncertainties[k].parameter, *sample.values[k]);
+    }
+  }
+  return terrain;
+}
+
 class UqFixture : public ::testing::Test {
  protected:
   // The units' results with every sample kept (UqOptions::keep_samples).
@@ -834,12 +847,7 @@ TEST_F(UqFixture, EverySampleIsTheGoNoGoOfItsTerrainWithinTheSolverTolerance) {
   for (std::size_t u = 0; u < units.size(); ++u) {
     ASSERT_TRUE(results[u].status.ok()) << ToString(results[u].status);
     for (const UqSample& s : results[u].sample_details) {
-      TerrainParams terrain = units[u].terrain;
-      for (std::size_t k = 0; k < uncertainties.size(); ++k) {
-        if (s.values[k] && uncertainties[k].parameter != "slope_pct") {
-          SetTerrainFieldValue(&terrain, uncertainties[k].parameter, *s.values[k]);
-        }
-      }
+      const TerrainParams terrain = DrawnTerrain(units[u].terrain, uncertainties, s);
       const GoNoGoResult cold = EvaluateGoNoGo(VehicleModel(vehicle_, terrain), s.slope_pct);
       EXPECT_EQ(s.status, cold.status);
       ASSERT_TRUE(s.dp_coeff_slope_rule && s.dp_coeff_slope_equilibrium);
@@ -870,13 +878,7 @@ TEST_F(UqFixture, FewSamplesStartFromTheNominalStateItself) {
   ASSERT_TRUE(results[0].status.ok()) << ToString(results[0].status);
   const VehicleState nominal = SolveGoNoGoLevel(VehicleModel(vehicle_, units[0].terrain)).at_limit;
   for (const UqSample& s : results[0].sample_details) {
-    TerrainParams terrain = units[0].terrain;
-    for (std::size_t k = 0; k < uncertainties.size(); ++k) {
-      if (s.values[k] && uncertainties[k].parameter != "slope_pct") {
-        SetTerrainFieldValue(&terrain, uncertainties[k].parameter, *s.values[k]);
-      }
-    }
-    const VehicleModel model(vehicle_, terrain);
+    const VehicleModel model(vehicle_, DrawnTerrain(units[0].terrain, uncertainties, s));
     const GoNoGoResult from_nominal =
         EvaluateGoNoGo(model, SolveGoNoGoLevel(model, kGoNoGoSlip, nominal), s.slope_pct);
     ASSERT_TRUE(s.dp_coeff_slope_rule);

@@ -15,6 +15,31 @@ VehicleState SolveCounted(const VehicleModel& model, double slip, double alpha, 
   return s;
 }
 
+// The check's V3 solve starts at DP(limit) from the limit's state, and its
+// first residual g0 = g(DP(limit)) decides the check alone in the usual
+// case (MODEL.md V3, "Slope hold's check"): g falls with DP, so g0 <= 0
+// puts the equilibrium DP at the check slip at or below DP(limit); with
+// dg/dDP <= -0.5 (the limit's own residual slope; -0.97 to -0.99 for the
+// FED-Alpha) a converged solve, |g| within the V3 tolerance, lies at most
+// twice that tolerance above the equilibrium: within drawbar_tolerance
+// (1e-5 W against 1e-6 W) of DP(limit), so the check passes as the full
+// solve's would. Otherwise (g0 > 0, a residual state that is not mobile, a
+// limit state without such a slope, as the lift-off replacement, which
+// has no V3, or a drawbar_tolerance below twice the V3 tolerance) the full
+// solve decides, as before. One solve counted when tried.
+bool CheckPassesAtFirstResidual(const VehicleModel& model, double check_slip,
+                                const VehicleState& at_limit, const GradeabilityOptions& options,
+                                int* solves) {
+  constexpr double kMaxResidualSlope = -0.5;
+  if (!(at_limit.residual_slope <= kMaxResidualSlope) ||
+      options.drawbar_tolerance < 2.0 * model.options().drawbar_tolerance) {
+    return false;
+  }
+  const VehicleState first = model.SolveAtDrawbar(check_slip, 0.0, at_limit.drawbar_N, &at_limit);
+  ++*solves;
+  return first.status == VehicleStatus::kOk && first.drawbar_N <= at_limit.drawbar_N;
+}
+
 }  // namespace
 
 VehicleState SolveWithoutHitchLiftOff(const VehicleModel& model, double slip, double slope_rad,
@@ -45,6 +70,8 @@ SlopeHoldLevel ChooseSlopeHoldSlips(const VehicleModel& model, const VehicleStat
   if (limit_mobile) {
     const double check_slip = slip_limit - options.slip_check_step;
     if (check_slip <= 0.0) return choice;
+    if (CheckPassesAtFirstResidual(model, check_slip, at_limit, options, &choice.solves))
+      return choice;
     const VehicleState check =
         SolveCounted(model, check_slip, 0.0, at_limit.drawbar_N, &at_limit, &choice.solves);
     if (check.status != VehicleStatus::kOk ||
@@ -62,10 +89,9 @@ SlopeHoldLevel ChooseSlopeHoldSlips(const VehicleModel& model, const VehicleStat
     const VehicleState* warm = !grid.empty() && grid.back().status == VehicleStatus::kOk
                                    ? &grid.back()
                                    : (limit_mobile ? &at_limit : nullptr);
-    grid.push_back(
-        k == points
-            ? at_limit
-            : SolveCounted(model, h * k, 0.0, warm ? warm->drawbar_N : 0.0, warm, &choice.solves));
+    grid.push_back(k == points ? at_limit
+                               : SolveCounted(model, h * k, 0.0, warm ? warm->drawbar_N : 0.0, warm,
+                                              &choice.solves));
     const VehicleState& s = grid.back();
     if (s.status == VehicleStatus::kOk &&
         (grid[peak].status != VehicleStatus::kOk || s.drawbar_N > grid[peak].drawbar_N)) {

@@ -203,9 +203,8 @@ class VehicleModel::Ground final : public AxleGround {
   std::vector<WheelResult> hints_;
 };
 
-CompliantLoadResult VehicleModel::SolveCompliantLoads(double slip, double slope_rad,
-                                                      double force_N, double height_m,
-                                                      VehicleState* state) const {
+CompliantLoadResult VehicleModel::SolveCompliantLoads(double slip, double slope_rad, double force_N,
+                                                      double height_m, VehicleState* state) const {
   const std::size_t n = vehicle_.axles.size();
   state->axles.resize(n);
   std::vector<double> loads(n), compliance(n);
@@ -255,8 +254,13 @@ void VehicleModel::Summarise(VehicleState* s) const {
   s->rut_depth_m = s->axles.back().wheel.sinkage_m;
 }
 
-VehicleState VehicleModel::SolveAtDrawbar(double slip, double slope_rad, double drawbar_N) const {
+VehicleState VehicleModel::SolveAtDrawbar(double slip, double slope_rad, double drawbar_N,
+                                          const VehicleState* previous) const {
   VehicleState state;
+  if (previous) {  // the wheels' warm starts, as in Solve
+    state.axles = previous->axles;
+    state.body = previous->body;
+  }
   state.slip = slip;
   state.slope_rad = slope_rad;
   state.weight_N = vehicle_.weight_N;

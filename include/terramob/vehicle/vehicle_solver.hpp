@@ -91,8 +91,13 @@ class VehicleModel {
                      const VehicleState* previous = nullptr) const;
 
   /// The state with the axle loads taken at a given drawbar pull DP (no V3
-  /// iteration): DP in the result is then what the wheels deliver.
-  VehicleState SolveAtDrawbar(double slip, double slope_rad, double drawbar_N) const;
+  /// iteration): DP in the result is then what the wheels deliver, and
+  /// g(DP) = result.drawbar_N - drawbar_N is V3's residual there. `previous`
+  /// (optional), as in Solve, warm-starts the wheel solves: from the same
+  /// `previous` and with drawbar_N = the guess, the result is Solve's first
+  /// residual.
+  VehicleState SolveAtDrawbar(double slip, double slope_rad, double drawbar_N,
+                              const VehicleState* previous = nullptr) const;
 
   /// The vehicle driving itself at slip i with the hitch free (it carries
   /// nothing) against an along-path force `force_N` at height `height_m`
@@ -108,6 +113,7 @@ class VehicleModel {
                           VehicleState* state) const;
 
   const VehicleParams& vehicle() const { return vehicle_; }
+  const VehicleOptions& options() const { return options_; }
   const std::vector<std::string>& notes() const { return wheels_.front()->notes(); }
 
  private:
@@ -128,7 +134,7 @@ class VehicleModel {
   VehicleOptions options_;
   /// One model per axle (its tire on the terrain), of the terrain's kind.
   std::vector<std::shared_ptr<const WheelTerrainModel>> wheels_;
-  std::vector<int> rut_source_;     ///< per axle: preceding overlapping axle, -1 virgin
+  std::vector<int> rut_source_;  ///< per axle: preceding overlapping axle, -1 virgin
 };
 
 }  // namespace terramob

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "support/bundled_data.hpp"
 #include "support/fixtures.hpp"
@@ -163,6 +164,53 @@ TEST(Gradeability, SlipSinkageSearchesSlipsBelowTheLimit) {
   EXPECT_NEAR(best, 0.0, 1e-3);
   // A larger limit allows every slip a smaller one does.
   EXPECT_GE(g.grade_equilibrium_deg, ComputeGradeability(model, 0.5).grade_equilibrium_deg - 0.05);
+}
+
+// The check below the limit (slope_hold.hpp) starts its V3 at DP(limit);
+// where DP rises to the limit, the first residual g(DP(limit)) <= 0 already
+// puts the check's DP below DP(limit) (g falls with DP, MODEL.md V3), and
+// the choice is made with that one solve. The full solve agrees.
+TEST(SlopeHoldCheck, PassesAtItsFirstResidualWhereDrawbarRisesToTheLimit) {
+  for (const char* id :
+       {"krc_fgs_wet_2018_06_29", "krc_cgs_dry_2018_06_05", "krc_2ns_sand_2018_06_01"}) {
+    SCOPED_TRACE(id);
+    const VehicleModel model(FedAlpha(), Db().Find(id));
+    const VehicleState at_limit = SolveWithoutHitchLiftOff(model, 0.9, 0.0);
+    ASSERT_EQ(at_limit.status, VehicleStatus::kOk);
+    const SlopeHoldLevel hold = ChooseSlopeHoldSlips(model, at_limit, {});
+    EXPECT_EQ(hold.solves, 1);
+    EXPECT_EQ(hold.slips, std::vector<double>{0.9});
+    const double check_slip = 0.9 - GradeabilityOptions{}.slip_check_step;
+    const VehicleState first = model.SolveAtDrawbar(check_slip, 0.0, at_limit.drawbar_N, &at_limit);
+    EXPECT_LE(first.drawbar_N, at_limit.drawbar_N);
+    const VehicleState full = model.Solve(check_slip, 0.0, at_limit.drawbar_N, &at_limit);
+    EXPECT_LE(full.DrawbarCoeff(), at_limit.DrawbarCoeff());
+    EXPECT_LT(first.wheel_evaluations, full.wheel_evaluations);
+  }
+}
+
+// Where DP peaks below the limit the first residual is positive, and the
+// full solve at the check slip and the grid decide as before: the residual
+// is one solve more. With a drawbar_tolerance below twice the V3 tolerance
+// the residual cannot decide, and is not tried.
+TEST(SlopeHoldCheck, APeakBelowTheLimitTakesTheFullCheckAndTheGrid) {
+  TerrainParams soil = Db().Find("krc_cgs_dry_2018_06_05");
+  soil.n1 = 1.0;  // slip sinkage (T5), as SlipSinkageSearchesSlipsBelowTheLimit
+  VehicleOptions options;
+  options.wheel.bulldozing = true;
+  const VehicleModel model(FedAlpha(), soil, options);
+  const VehicleState at_limit = SolveWithoutHitchLiftOff(model, 0.9, 0.0);
+  ASSERT_EQ(at_limit.status, VehicleStatus::kOk);
+  const GradeabilityOptions defaults;
+  const SlopeHoldLevel hold = ChooseSlopeHoldSlips(model, at_limit, defaults);
+  // the residual, the full check and the grid's 9 slips below the limit
+  EXPECT_EQ(hold.solves, 1 + 1 + defaults.slip_grid_points - 1);
+  EXPECT_EQ(hold.slips.size(), 3u);
+  GradeabilityOptions tight;
+  tight.drawbar_tolerance = 1.5 * options.drawbar_tolerance;
+  const SlopeHoldLevel tight_hold = ChooseSlopeHoldSlips(model, at_limit, tight);
+  EXPECT_EQ(tight_hold.solves, 1 + tight.slip_grid_points - 1);
+  EXPECT_EQ(tight_hold.slips, hold.slips);
 }
 
 TEST(Gradeability, ImmobilisedOnLevelGroundHasGradeZero) {

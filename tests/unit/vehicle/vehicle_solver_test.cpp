@@ -292,6 +292,25 @@ TEST(VehicleSolverWarmStart, PreviousStateDoesNotChangeTheAnswer) {
   EXPECT_NEAR(warm.rut_depth_m, cold.rut_depth_m, 1e-6);
 }
 
+// SolveAtDrawbar from a nearby state: the wheels start from its unknowns,
+// the loads are those of the given DP as without it; the same state to the
+// wheels' vertical tolerance (1e-7 Wz), in fewer wheel evaluations.
+TEST(VehicleSolverWarmStart, AtADrawbarFromANearbyStateIsTheSameStateInLessWork) {
+  const VehicleModel model(FedAlpha(), Db().Find("krc_cgs_dry_2018_06_05"));
+  const VehicleState near = model.Solve(0.9, 0.0);
+  ASSERT_EQ(near.status, VehicleStatus::kOk);
+  const VehicleState cold = model.SolveAtDrawbar(0.88, 0.0, near.drawbar_N);
+  const VehicleState warm = model.SolveAtDrawbar(0.88, 0.0, near.drawbar_N, &near);
+  ASSERT_EQ(warm.status, VehicleStatus::kOk);
+  for (std::size_t k = 0; k < warm.axles.size(); ++k) {
+    EXPECT_EQ(warm.axles[k].load_N, cold.axles[k].load_N);  // the loads of that DP
+  }
+  EXPECT_NEAR(warm.DrawbarCoeff(), cold.DrawbarCoeff(), 1e-6);
+  EXPECT_NEAR(warm.rut_depth_m, cold.rut_depth_m, 1e-6);
+  EXPECT_LT(warm.wheel_evaluations, cold.wheel_evaluations);
+  EXPECT_EQ(warm.iterations, 0);  // no V3 iteration
+}
+
 // The residual slope dg/dDP is -1 plus the load transfer's effect; a warm
 // state's slope makes the first V3 step a Newton step, which needs fewer
 // iterations than the fixed-point step (slope -1) from the same state.
@@ -332,8 +351,9 @@ TEST(VehicleSolverPathForce, DragActsAlongThePathAtItsHeightWithNoNormalComponen
   model.SolveWithPathForce(0.4, alpha, drag, height, &with);
   ASSERT_EQ(with.status, VehicleStatus::kOk);
   EXPECT_NEAR(with.axles[0].load_N + with.axles[1].load_N, W * std::cos(alpha), 1e-9 * W);
-  const double front = (W * std::cos(alpha) * (L - v.cg_x_m) - W * std::sin(alpha) * v.cg_height_m -
-                        drag * height) / L;
+  const double front =
+      (W * std::cos(alpha) * (L - v.cg_x_m) - W * std::sin(alpha) * v.cg_height_m - drag * height) /
+      L;
   EXPECT_NEAR(with.axles[0].load_N, front, 1e-9 * W);
   EXPECT_NEAR(none.axles[0].load_N - with.axles[0].load_N, drag * height / L, 1e-9 * W);
   double net = 0.0;

@@ -37,12 +37,18 @@ void Exp2(const double* x, double* out, int blocks) {
     _mm_storeu_pd(out + b, Sleef_expd2_u10(_mm_loadu_pd(x + b)));
   }
 }
+void Acos2(const double* x, double* out, int blocks) {
+  for (int b = 0; b < 2 * blocks; b += 2) {
+    _mm_storeu_pd(out + b, Sleef_acosd2_u10(_mm_loadu_pd(x + b)));
+  }
+}
 
 struct Kernels {
   std::size_t lanes;
   void (*sincos)(const double*, double*, double*, int);
   void (*pow)(const double*, double, double*, int);
   void (*exp)(const double*, double*, int);
+  void (*acos)(const double*, double*, int);
 };
 
 // True when TERRAMOB_VECTOR_LANES asks for the 2-lane kernels ("2"), so
@@ -58,10 +64,10 @@ const Kernels& Active() {
 #ifdef TERRAMOB_HAVE_AVX_KERNELS
     __builtin_cpu_init();
     if (!TwoLanesRequested() && __builtin_cpu_supports("avx")) {
-      return Kernels{4, avx::SinCos4, avx::Pow4, avx::Exp4};
+      return Kernels{4, avx::SinCos4, avx::Pow4, avx::Exp4, avx::Acos4};
     }
 #endif
-    return Kernels{2, SinCos2, Pow2, Exp2};
+    return Kernels{2, SinCos2, Pow2, Exp2, Acos2};
   }();
   return kernels;
 }
@@ -145,6 +151,21 @@ void VectorExp(const double* x, double* out, std::size_t n) {
     if (!tail) return k.exp(in, out + q, blocks);
     double r[kMaxLanes];
     k.exp(in, r, 1);
+    std::copy(r, r + (n - q), out + q);
+  });
+#else
+  (void)x, (void)out, (void)n;
+  Unavailable();
+#endif
+}
+
+void VectorAcos(const double* x, double* out, std::size_t n) {
+#if TERRAMOB_VECTOR_MATH_X86
+  const Kernels& k = Active();
+  ForBlocks(n, k.lanes, 0.0, x, [&](const double* in, std::size_t q, int blocks, bool tail) {
+    if (!tail) return k.acos(in, out + q, blocks);
+    double r[kMaxLanes];
+    k.acos(in, r, 1);
     std::copy(r, r + (n - q), out + q);
   });
 #else

@@ -33,6 +33,12 @@ void Exp4(const double* x, double* out, int blocks) {
   }
 }
 
+void Acos4(const double* x, double* out, int blocks) {
+  for (int b = 0; b < 4 * blocks; b += 4) {
+    _mm256_storeu_pd(out + b, Sleef_acosd4_u10(_mm256_loadu_pd(x + b)));
+  }
+}
+
 }  // namespace avx
 }  // namespace terramob
 #endif

@@ -8,10 +8,12 @@ namespace terramob {
 namespace avx {
 
 /// `blocks` blocks of four values each: s, c = sin, cos of x[0 .. 4 blocks);
-/// out = exp(y log x) / exp(x). One call serves a whole segment of points.
+/// out = exp(y log x) / exp(x) / acos(x). One call serves a whole segment
+/// of points.
 void SinCos4(const double* x, double* s, double* c, int blocks);
 void Pow4(const double* x, double y, double* out, int blocks);
 void Exp4(const double* x, double* out, int blocks);
+void Acos4(const double* x, double* out, int blocks);
 
 }  // namespace avx
 }  // namespace terramob

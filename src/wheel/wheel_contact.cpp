@@ -234,16 +234,62 @@ void StoreForces(const Sums& s, double b, double theta_e, double theta_r, Contac
   out->rear_angle_rad = theta_r;
 }
 
-/// Angle on the contour circle where the depth is z (<= z0): cos = cos_f - (z0 - z)/r.
-/// Returns false when the circle does not reach that depth above its centre.
-inline bool AngleAtDepth(double r, double cos_f, double z0, double z, double* theta) {
-  const double c = cos_f - (z0 - z) / r;
-  if (c <= 0.0) {
-    *theta = 0.5 * M_PI;
-    return false;
+// The contour's angles (W2): theta_f where the flat ends (cos theta_f =
+// (r - delta)/r), and where the contour circle is at the depths of the
+// entry (the soil surface), the exit (the rebound depth) and the kink (the
+// previous rut's bottom), each from cos = cos_f - (z0 - z)/r (pi/2 where
+// the circle does not reach the depth above its centre), with
+// the sines of theta_f and of the entry. The vector path takes the four
+// arccosines in one call and each sine as sqrt((1 - c)(1 + c)), the same
+// values to an ulp or two (MODEL.md W8, "Vector evaluation").
+struct ContourAngles {
+  double theta_f = 0.0, sin_f = 0.0;
+  double theta_e = 0.0, sin_e = 0.0;  ///< the entry, at least theta_f
+  bool hub_reached = false;           ///< the circle does not reach the surface
+  double theta_r_abs = 0.0;           ///< the exit's |angle|, at least theta_f
+  double theta_zu = 0.0;              ///< the kink (theta_f without one)
+};
+
+inline double CosAtDepth(double r, double cos_f, double z0, double z) {
+  return cos_f - (z0 - z) / r;
+}
+
+// Sine of the angle of cosine c in [0, 1] (c <= 0: the angle pi/2).
+inline double SineOfCosine(double c) { return c <= 0.0 ? 1.0 : std::sqrt((1.0 - c) * (1.0 + c)); }
+
+ContourAngles FindContourAngles(bool vector, double r, double cos_f, double z0, double surface_m,
+                                double exit_depth_m, bool kink, double zu_m) {
+  ContourAngles a;
+  const double c_f = std::min(cos_f, 1.0);
+  const double c_e = CosAtDepth(r, cos_f, z0, surface_m);
+  const double c_r = CosAtDepth(r, cos_f, z0, exit_depth_m);
+  const double c_zu = kink ? CosAtDepth(r, cos_f, z0, zu_m) : c_f;
+  a.hub_reached = c_e <= 0.0;
+  double theta[4];
+  if (vector) {
+    // acos(0) = pi/2 stands in where c <= 0 (set exactly below)
+    const double c[4] = {c_f, std::clamp(c_e, 0.0, 1.0), std::clamp(c_r, 0.0, 1.0),
+                         std::clamp(c_zu, 0.0, 1.0)};
+    VectorAcos(c, theta, 4);
+  } else {
+    theta[0] = std::acos(c_f);
+    theta[1] = std::acos(std::min(c_e, 1.0));
+    theta[2] = std::acos(std::min(c_r, 1.0));
+    theta[3] = kink ? std::acos(std::min(c_zu, 1.0)) : theta[0];
   }
-  *theta = std::acos(std::min(c, 1.0));
-  return true;
+  a.theta_f = theta[0];
+  a.sin_f = vector ? SineOfCosine(c_f) : std::sin(a.theta_f);
+  const double theta_e = c_e <= 0.0 ? 0.5 * M_PI : theta[1];
+  if (theta_e > a.theta_f) {
+    a.theta_e = theta_e;
+    a.sin_e = vector ? SineOfCosine(c_e) : std::sin(theta_e);
+  } else {
+    a.theta_e = a.theta_f;
+    a.sin_e = vector ? a.sin_f : std::sin(a.theta_f);
+  }
+  a.theta_r_abs = std::max(c_r <= 0.0 ? 0.5 * M_PI : theta[2], a.theta_f);
+  a.theta_zu = !kink ? a.theta_f : c_zu <= 0.0 ? 0.5 * M_PI : theta[3];
+  return a;
 }
 
 }  // namespace
@@ -251,10 +297,9 @@ inline bool AngleAtDepth(double r, double cos_f, double z0, double z, double* th
 double WongReeceNormalStress(const SoilPath& path, double radius_m, double sinkage_m,
                              double theta_e_rad, double theta_m_rad, double theta_2_rad,
                              double theta_rad) {
-  const double at =
-      theta_rad >= theta_m_rad
-          ? theta_rad
-          : WongReeceEquivalentAngle(theta_rad, theta_e_rad, theta_m_rad, theta_2_rad);
+  const double at = theta_rad >= theta_m_rad ? theta_rad
+                                             : WongReeceEquivalentAngle(theta_rad, theta_e_rad,
+                                                                        theta_m_rad, theta_2_rad);
   return path.Pressure(sinkage_m - radius_m * (1.0 - std::cos(at)));
 }
 
@@ -280,16 +325,7 @@ ContactIntegrals IntegrateContact(const ContactShape& shape, const ContactSoil& 
   ContactIntegrals out;
   const double r = shape.radius_m, z0 = shape.sinkage_m, i = shape.slip;
   const double cos_f = (r - shape.deflection_m) / r;
-  const double theta_f = std::acos(std::min(cos_f, 1.0));
-  const double sin_f = std::sin(theta_f);
-  const double l_f = 2.0 * r * sin_f;
   const SoilPath& path = soil.path;
-
-  // Entry point (W2): where the contour meets the soil surface.
-  double theta_e = 0.0;
-  out.hub_reached = !AngleAtDepth(r, cos_f, z0, path.surface_m, &theta_e);
-  theta_e = std::max(theta_e, theta_f);
-  const double sin_e = std::sin(theta_e);
 
   // Soil state left behind (T2): unloading begins at the deepest point.
   const double p0 = path.Pressure(z0);
@@ -297,17 +333,25 @@ ContactIntegrals IntegrateContact(const ContactShape& shape, const ContactSoil& 
   const double ku_out =
       path.plastic ? 0.0 : AdmissibleUnloadingStiffness(soil.k0, soil.Au, out.rut_out, soil.n_max);
   out.residual_rut_m = ReboundDepth(out.rut_out, ku_out, path.plastic);
-  double theta_r_abs = theta_f;
-  AngleAtDepth(r, cos_f, z0, std::max(out.residual_rut_m, path.surface_m), &theta_r_abs);
-  const double theta_r = -std::max(theta_r_abs, theta_f);
+
+  // Entry point (W2): where the contour meets the soil surface; exit: where
+  // it leaves the rebound depth; the kink of the path at the previous rut
+  // bottom, where there is one.
+  const double zu_in = path.rut.zu_m;
+  const bool kink = !path.rut.IsVirgin() && zu_in > path.surface_m && zu_in < z0;
+  const ContourAngles angles =
+      FindContourAngles(soil.vector_math, r, cos_f, z0, path.surface_m,
+                        std::max(out.residual_rut_m, path.surface_m), kink, zu_in);
+  const double theta_f = angles.theta_f, sin_f = angles.sin_f;
+  const double theta_e = angles.theta_e, sin_e = angles.sin_e;
+  const double theta_zu = angles.theta_zu;
+  const double theta_r = -angles.theta_r_abs;
+  const double l_f = 2.0 * r * sin_f;
+  out.hub_reached = angles.hub_reached;
 
   Sums s;
   // Front arc down to theta_lo, split at the previous rut bottom where the
   // path has a kink (angle theta_zu; theta_lo when there is none).
-  const double zu_in = path.rut.zu_m;
-  const bool kink = !path.rut.IsVirgin() && zu_in > path.surface_m && zu_in < z0;
-  double theta_zu = theta_f;
-  if (kink) AngleAtDepth(r, cos_f, z0, zu_in, &theta_zu);
   auto front_arc = [&](double theta_lo) {
     if (kink) {
       const double split = std::clamp(theta_zu, theta_lo, theta_e);
@@ -320,7 +364,8 @@ ContactIntegrals IntegrateContact(const ContactShape& shape, const ContactSoil& 
   if (soil.wong_reece && shape.deflection_m <= 0.0) {
     // W2b: front region [theta_m, theta_e], rear region [theta_r, theta_m]
     // mapped onto it; the kink maps to theta_k (theta* (theta_k) = theta_zu).
-    const double theta_m = WongReeceMaxStressAngle(soil.wong_reece_coefficients, i, theta_e, theta_r);
+    const double theta_m =
+        WongReeceMaxStressAngle(soil.wong_reece_coefficients, i, theta_e, theta_r);
     front_arc(theta_m);
     double theta_k = theta_r;
     if (kink && theta_zu > theta_m && theta_zu < theta_e) {

@@ -43,4 +43,8 @@ void VectorPow(const double* x, double y, double* out, std::size_t n);
 /// out[q] = exp(x[q]).
 void VectorExp(const double* x, double* out, std::size_t n);
 
+/// out[q] = acos(x[q]) [rad], x[q] in [-1, 1] (NaN outside, as the C
+/// library's).
+void VectorAcos(const double* x, double* out, std::size_t n);
+
 }  // namespace terramob

@@ -78,6 +78,23 @@ TEST_F(VectorMath, ExpWithinOneUlpInPlace) {
   for (std::size_t q = 0; q < x.size(); ++q) EXPECT_LE(Ulps(out[q], std::exp(x[q])), 1.0) << x[q];
 }
 
+TEST_F(VectorMath, AcosWithinOneUlpAtEveryLengthInPlace) {
+  for (std::size_t n = 1; n <= 9; ++n) {
+    std::vector<double> x(n);
+    for (std::size_t q = 0; q < n; ++q) x[q] = -1.0 + 2.0 * static_cast<double>(q) / 8.0;
+    x[0] = n % 2 ? 1.0 : 1.0 - 1e-12;  // the end where a rigid contour's angles lie
+    std::vector<double> out(x);
+    VectorAcos(out.data(), out.data(), n);
+    for (std::size_t q = 0; q < n; ++q) {
+      EXPECT_LE(Ulps(out[q], std::acos(x[q])), 1.0) << "n " << n << " x " << x[q];
+    }
+  }
+  const double one = 1.0;
+  double zero_angle = -1.0;
+  VectorAcos(&one, &zero_angle, 1);
+  EXPECT_EQ(zero_angle, 0.0);  // a rigid contour: no flat, theta_f = 0 exactly
+}
+
 TEST_F(VectorMath, NanAndInfinityPropagate) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double x[3] = {nan, INFINITY, 0.5};
@@ -85,6 +102,9 @@ TEST_F(VectorMath, NanAndInfinityPropagate) {
   VectorExp(x, e, 3);
   VectorPow(x, 0.7, p, 3);
   VectorSinCos(x, s, c, 3);
+  double a[3];
+  VectorAcos(x, a, 3);
+  EXPECT_TRUE(std::isnan(a[0]) && std::isnan(a[1]));  // acos(inf) is NaN, as in C
   EXPECT_TRUE(std::isnan(e[0]));
   EXPECT_EQ(e[1], INFINITY);
   EXPECT_TRUE(std::isnan(p[0]));

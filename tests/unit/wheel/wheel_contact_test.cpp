@@ -118,7 +118,8 @@ TEST_P(WongReeceDistribution, PeaksAtThetaMAndIsContinuousThere) {
     };
     const double peak = sigma(theta_m);
     EXPECT_DOUBLE_EQ(c.max_pressure_Pa, peak);
-    EXPECT_NEAR(peak, VirginPressure(2e6, n, 0.08 - 0.498 * (1.0 - std::cos(theta_m))), 1e-9 * peak);
+    EXPECT_NEAR(peak, VirginPressure(2e6, n, 0.08 - 0.498 * (1.0 - std::cos(theta_m))),
+                1e-9 * peak);
     // The largest value over a fine grid is at theta_m; zero at entry and exit.
     for (int k = 0; k <= 2000; ++k) {
       const double theta = theta_2 + (theta_e - theta_2) * k / 2000.0;
@@ -200,7 +201,8 @@ TEST_P(WongReeceDistribution, IntegralsMatchAnIndependentHandIntegration) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(KrcExponents, WongReeceDistribution, ::testing::Values(0.3, 0.6, 1.15, 1.74, 3.3));
+INSTANTIATE_TEST_SUITE_P(KrcExponents, WongReeceDistribution,
+                         ::testing::Values(0.3, 0.6, 1.15, 1.74, 3.3));
 
 TEST(WongReeceDistribution, SlipMovesTheMaximumForwardAndLowersTheSupport) {
   const ContactSoil soil = WongReeceSoil(2e6, 0.8);
@@ -227,8 +229,8 @@ TEST(WongReeceDistribution, RearExitIsTheReboundAngleAndAnElasticContourIsUnchan
   const ContactIntegrals c = IntegrateContact({0.498, 0.335, 0.08, 0.0, 0.3}, soil, rule);
   EXPECT_LT(c.rear_angle_rad, 0.0);
   EXPECT_GT(c.residual_rut_m, 0.0);
-  EXPECT_EQ(WongReeceNormalStress(soil.path, 0.498, 0.08, c.entry_angle_rad,
-                                  c.max_stress_angle_rad, c.rear_angle_rad, c.rear_angle_rad),
+  EXPECT_EQ(WongReeceNormalStress(soil.path, 0.498, 0.08, c.entry_angle_rad, c.max_stress_angle_rad,
+                                  c.rear_angle_rad, c.rear_angle_rad),
             0.0);
   EXPECT_NEAR(c.contact_length_m, 0.498 * (c.entry_angle_rad - c.rear_angle_rad), 1e-12);
   // A deflected tire keeps the flat and arcs of W2 (MODEL.md W2b, elastic mode).
@@ -299,15 +301,18 @@ TEST(WheelContactVectorMath, AgreesWithTheScalarPathOnEverySegmentKind) {
             const QuadratureRule& rule = GaussLegendreRule(points);
             const ContactIntegrals a = IntegrateContact(shape, scalar, rule);
             const ContactIntegrals b = IntegrateContact(shape, vector, rule);
-            for (auto [x, y] : {std::pair{a.vertical_N, b.vertical_N}, {a.thrust_N, b.thrust_N},
-                                {a.compaction_N, b.compaction_N}, {a.shear_N, b.shear_N}}) {
+            for (auto [x, y] : {std::pair{a.vertical_N, b.vertical_N},
+                                {a.thrust_N, b.thrust_N},
+                                {a.compaction_N, b.compaction_N},
+                                {a.shear_N, b.shear_N}}) {
               EXPECT_NEAR(y, x, 1e-12 * std::fabs(a.vertical_N))
                   << "rut " << state.zu_m << " wong-reece " << wong_reece << " delta " << delta
                   << " slip " << slip << " points " << points;
             }
             EXPECT_EQ(a.rut_out.zu_m, b.rut_out.zu_m);
-            EXPECT_EQ(a.entry_angle_rad, b.entry_angle_rad);
-            EXPECT_EQ(a.rear_angle_rad, b.rear_angle_rad);
+            // the angles from SLEEF's acos: within an ulp or two
+            EXPECT_NEAR(b.entry_angle_rad, a.entry_angle_rad, 1e-15);
+            EXPECT_NEAR(b.rear_angle_rad, a.rear_angle_rad, 1e-15);
             ++compared;
           }
         }

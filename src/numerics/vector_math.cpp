@@ -87,6 +87,18 @@ void ForBlocks(std::size_t n, std::size_t lanes, double pad, const double* x, Bl
   std::copy(x + q, x + n, padded);
   block(padded, q, 1, true);
 }
+
+// out[q] = f(x[q]) by a kernel of one argument (exp, acos), the tail padded
+// with 0 (a harmless argument of each).
+void ApplyUnary(void (*kernel)(const double*, double*, int), const double* x, double* out,
+                std::size_t n) {
+  ForBlocks(n, Active().lanes, 0.0, x, [&](const double* in, std::size_t q, int blocks, bool tail) {
+    if (!tail) return kernel(in, out + q, blocks);
+    double r[kMaxLanes];
+    kernel(in, r, 1);
+    std::copy(r, r + (n - q), out + q);
+  });
+}
 #endif
 
 #if !TERRAMOB_VECTOR_MATH_X86
@@ -146,13 +158,7 @@ void VectorPow(const double* x, double y, double* out, std::size_t n) {
 
 void VectorExp(const double* x, double* out, std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  const Kernels& k = Active();
-  ForBlocks(n, k.lanes, 0.0, x, [&](const double* in, std::size_t q, int blocks, bool tail) {
-    if (!tail) return k.exp(in, out + q, blocks);
-    double r[kMaxLanes];
-    k.exp(in, r, 1);
-    std::copy(r, r + (n - q), out + q);
-  });
+  ApplyUnary(Active().exp, x, out, n);
 #else
   (void)x, (void)out, (void)n;
   Unavailable();
@@ -161,13 +167,7 @@ void VectorExp(const double* x, double* out, std::size_t n) {
 
 void VectorAcos(const double* x, double* out, std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  const Kernels& k = Active();
-  ForBlocks(n, k.lanes, 0.0, x, [&](const double* in, std::size_t q, int blocks, bool tail) {
-    if (!tail) return k.acos(in, out + q, blocks);
-    double r[kMaxLanes];
-    k.acos(in, r, 1);
-    std::copy(r, r + (n - q), out + q);
-  });
+  ApplyUnary(Active().acos, x, out, n);
 #else
   (void)x, (void)out, (void)n;
   Unavailable();

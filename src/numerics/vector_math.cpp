@@ -42,6 +42,21 @@ void Acos2(const double* x, double* out, int blocks) {
     _mm_storeu_pd(out + b, Sleef_acosd2_u10(_mm_loadu_pd(x + b)));
   }
 }
+// As avx::Saturation4 (vector_math_avx.cpp), 2 lanes.
+void Saturation2(const double* x, const double* y, double a, double b, double k, double* out,
+                 int blocks) {
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d a2 = _mm_set1_pd(a), b2 = _mm_set1_pd(b), k2 = _mm_set1_pd(k);
+  const __m128d one = _mm_set1_pd(1.0);
+  for (int i = 0; i < 2 * blocks; i += 2) {
+    const __m128d xv = _mm_loadu_pd(x + i);
+    const __m128d magnitude = _mm_andnot_pd(sign, xv);
+    const __m128d e = Sleef_expd2_u10(_mm_xor_pd(sign, _mm_div_pd(magnitude, k2)));
+    const __m128d strength = _mm_add_pd(a2, _mm_mul_pd(_mm_loadu_pd(y + i), b2));
+    const __m128d value = _mm_mul_pd(strength, _mm_sub_pd(one, e));
+    _mm_storeu_pd(out + i, _mm_or_pd(_mm_andnot_pd(sign, value), _mm_and_pd(sign, xv)));
+  }
+}
 
 struct Kernels {
   std::size_t lanes;
@@ -49,6 +64,7 @@ struct Kernels {
   void (*pow)(const double*, double, double*, int);
   void (*exp)(const double*, double*, int);
   void (*acos)(const double*, double*, int);
+  void (*saturation)(const double*, const double*, double, double, double, double*, int);
 };
 
 // True when TERRAMOB_VECTOR_LANES asks for the 2-lane kernels ("2"), so
@@ -64,10 +80,10 @@ const Kernels& Active() {
 #ifdef TERRAMOB_HAVE_AVX_KERNELS
     __builtin_cpu_init();
     if (!TwoLanesRequested() && __builtin_cpu_supports("avx")) {
-      return Kernels{4, avx::SinCos4, avx::Pow4, avx::Exp4, avx::Acos4};
+      return Kernels{4, avx::SinCos4, avx::Pow4, avx::Exp4, avx::Acos4, avx::Saturation4};
     }
 #endif
-    return Kernels{2, SinCos2, Pow2, Exp2, Acos2};
+    return Kernels{2, SinCos2, Pow2, Exp2, Acos2, Saturation2};
   }();
   return kernels;
 }
@@ -170,6 +186,24 @@ void VectorAcos(const double* x, double* out, std::size_t n) {
   ApplyUnary(Active().acos, x, out, n);
 #else
   (void)x, (void)out, (void)n;
+  Unavailable();
+#endif
+}
+
+void VectorSaturation(const double* x, const double* y, double a, double b, double k, double* out,
+                      std::size_t n) {
+#if TERRAMOB_VECTOR_MATH_X86
+  const Kernels& kernels = Active();
+  const std::size_t lanes = kernels.lanes, whole = n / lanes, q = whole * lanes;
+  if (whole > 0) kernels.saturation(x, y, a, b, k, out, static_cast<int>(whole));
+  if (q == n) return;
+  double xp[kMaxLanes] = {}, yp[kMaxLanes] = {}, r[kMaxLanes];  // the tail, padded with 0
+  std::copy(x + q, x + n, xp);
+  std::copy(y + q, y + n, yp);
+  kernels.saturation(xp, yp, a, b, k, r, 1);
+  std::copy(r, r + (n - q), out + q);
+#else
+  (void)x, (void)y, (void)a, (void)b, (void)k, (void)out, (void)n;
   Unavailable();
 #endif
 }

@@ -14,6 +14,9 @@ void SinCos4(const double* x, double* s, double* c, int blocks);
 void Pow4(const double* x, double y, double* out, int blocks);
 void Exp4(const double* x, double* out, int blocks);
 void Acos4(const double* x, double* out, int blocks);
+/// out = copysign((a + b y)(1 - exp(-(|x| / k))), x) (VectorSaturation).
+void Saturation4(const double* x, const double* y, double a, double b, double k, double* out,
+                 int blocks);
 
 }  // namespace avx
 }  // namespace terramob

@@ -100,24 +100,18 @@ void PathPressures(const SoilPath& path, bool vector, const double* z, double* s
   }
 }
 
-/// Janosi-Hanamoto shear of one law at each point (T3) with the mobilised
-/// fraction 1 - exp(-|j|/K) from VectorExp at every x = |j|/K. Its error is
-/// below 2^-52 absolute (1 - exp(-x) in [0, 1), exp within 1 ulp), so tau's
-/// is below 2^-52 s_max: far below anything the integrals resolve. (The
-/// scalar law's expm1 below x = 0.5 keeps the fraction's relative accuracy
-/// at tiny j, which a sum of stresses does not need; MODEL.md W8.)
-TERRAMOB_POINT_VALUES_BEGIN
+/// Janosi-Hanamoto shear of one law at each point (T3),
+/// copysign((c + sigma tan phi)(1 - exp(-|j|/K)), j), with the mobilised
+/// fraction from SLEEF's exp at every |j|/K (VectorSaturation, one pass).
+/// Its error is below 2^-52 absolute (1 - exp(-x) in [0, 1), exp within 1
+/// ulp), so tau's is below 2^-52 s_max: far below anything the integrals
+/// resolve. (The scalar law's expm1 below x = 0.5 keeps the fraction's
+/// relative accuracy at tiny j, which a sum of stresses does not need;
+/// MODEL.md W8.)
 void LawShears(const ShearLaw& law, const double* sigma, const double* j, double* s,
                std::size_t n) {
-  PointValues e;
-  for (std::size_t q = 0; q < n; ++q) e.v[q] = -(std::fabs(j[q]) / law.shear_modulus_K_m);
-  VectorExp(e.v, e.v, n);  // in place
-  for (std::size_t q = 0; q < n; ++q) {
-    const double s_max = law.cohesion_Pa + sigma[q] * law.tan_friction;
-    s[q] = std::copysign(s_max * (1.0 - e.v[q]), j[q]);
-  }
+  VectorSaturation(j, sigma, law.cohesion_Pa, law.tan_friction, law.shear_modulus_K_m, s, n);
 }
-TERRAMOB_POINT_VALUES_END
 
 /// tau[q] = TreadShear(sigma[q], j[q]) (T3, T4).
 void TreadShears(const ContactSoil& soil, const double* sigma, const double* j, double* tau,

@@ -47,4 +47,13 @@ void VectorExp(const double* x, double* out, std::size_t n);
 /// library's).
 void VectorAcos(const double* x, double* out, std::size_t n);
 
+/// out[q] = copysign((a + b y[q]) (1 - exp(-(|x[q]| / k))), x[q]), the
+/// exponential saturation of a shear law (MODEL.md T3: x the shear
+/// displacement, y the normal stress, a + b y the strength, k the shear
+/// modulus), in one pass over the values with the same operations in the
+/// same order as that expression computed one value at a time with
+/// VectorExp's exp: the same values, bit for bit. k > 0.
+void VectorSaturation(const double* x, const double* y, double a, double b, double k, double* out,
+                      std::size_t n);
+
 }  // namespace terramob

@@ -95,6 +95,28 @@ TEST_F(VectorMath, AcosWithinOneUlpAtEveryLengthInPlace) {
   EXPECT_EQ(zero_angle, 0.0);  // a rigid contour: no flat, theta_f = 0 exactly
 }
 
+// Bit for bit the expression computed value by value with VectorExp's exp
+// (the shear law of MODEL.md T3 on the vector path), at every length,
+// both signs and zero of x.
+TEST_F(VectorMath, SaturationIsTheExpressionWithVectorExpBitForBit) {
+  const double a = 1380.0, b = 0.661, k = 0.0203;
+  for (std::size_t n = 1; n <= 17; ++n) {
+    std::vector<double> x(n), y(n), out(n, -9.0);
+    for (std::size_t q = 0; q < n; ++q) {
+      x[q] = (q % 3 == 0 ? -1.0 : 1.0) * 0.013 * static_cast<double>(q);  // x[0] = -0
+      y[q] = 1.0e3 + 4.1e4 * static_cast<double>(q);
+    }
+    VectorSaturation(x.data(), y.data(), a, b, k, out.data(), n);
+    for (std::size_t q = 0; q < n; ++q) {
+      double e = -(std::fabs(x[q]) / k);
+      VectorExp(&e, &e, 1);
+      const double expected = std::copysign((a + y[q] * b) * (1.0 - e), x[q]);
+      EXPECT_EQ(out[q], expected) << "n " << n << " q " << q;
+      EXPECT_EQ(std::signbit(out[q]), std::signbit(x[q]));
+    }
+  }
+}
+
 TEST_F(VectorMath, NanAndInfinityPropagate) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double x[3] = {nan, INFINITY, 0.5};

@@ -42,19 +42,27 @@ void Acos2(const double* x, double* out, int blocks) {
     _mm_storeu_pd(out + b, Sleef_acosd2_u10(_mm_loadu_pd(x + b)));
   }
 }
-// As avx::Saturation4 (vector_math_avx.cpp), 2 lanes.
-void Saturation2(const double* x, const double* y, double a, double b, double k, double* out,
-                 int blocks) {
+// As avx::Saturate (vector_math_avx.cpp), 2 lanes.
+inline __m128d Saturate(__m128d x, __m128d y, const Saturation& law) {
   const __m128d sign = _mm_set1_pd(-0.0);
-  const __m128d a2 = _mm_set1_pd(a), b2 = _mm_set1_pd(b), k2 = _mm_set1_pd(k);
-  const __m128d one = _mm_set1_pd(1.0);
+  const __m128d magnitude = _mm_andnot_pd(sign, x);
+  const __m128d e = Sleef_expd2_u10(_mm_xor_pd(sign, _mm_div_pd(magnitude, _mm_set1_pd(law.k))));
+  const __m128d strength = _mm_add_pd(_mm_set1_pd(law.a), _mm_mul_pd(y, _mm_set1_pd(law.b)));
+  const __m128d value = _mm_mul_pd(strength, _mm_sub_pd(_mm_set1_pd(1.0), e));
+  return _mm_or_pd(_mm_andnot_pd(sign, value), _mm_and_pd(sign, x));
+}
+void Saturation2(const double* x, const double* y, const Saturation& law, double* out, int blocks) {
   for (int i = 0; i < 2 * blocks; i += 2) {
-    const __m128d xv = _mm_loadu_pd(x + i);
-    const __m128d magnitude = _mm_andnot_pd(sign, xv);
-    const __m128d e = Sleef_expd2_u10(_mm_xor_pd(sign, _mm_div_pd(magnitude, k2)));
-    const __m128d strength = _mm_add_pd(a2, _mm_mul_pd(_mm_loadu_pd(y + i), b2));
-    const __m128d value = _mm_mul_pd(strength, _mm_sub_pd(one, e));
-    _mm_storeu_pd(out + i, _mm_or_pd(_mm_andnot_pd(sign, value), _mm_and_pd(sign, xv)));
+    _mm_storeu_pd(out + i, Saturate(_mm_loadu_pd(x + i), _mm_loadu_pd(y + i), law));
+  }
+}
+void SaturationMix2(const double* x, const double* y, const Saturation& first,
+                    const Saturation& second, double w, double* out, int blocks) {
+  const __m128d w2 = _mm_set1_pd(w), rest = _mm_set1_pd(1.0 - w);
+  for (int i = 0; i < 2 * blocks; i += 2) {
+    const __m128d xv = _mm_loadu_pd(x + i), yv = _mm_loadu_pd(y + i);
+    const __m128d s1 = Saturate(xv, yv, first), s2 = Saturate(xv, yv, second);
+    _mm_storeu_pd(out + i, _mm_add_pd(_mm_mul_pd(w2, s2), _mm_mul_pd(rest, s1)));
   }
 }
 
@@ -64,7 +72,9 @@ struct Kernels {
   void (*pow)(const double*, double, double*, int);
   void (*exp)(const double*, double*, int);
   void (*acos)(const double*, double*, int);
-  void (*saturation)(const double*, const double*, double, double, double, double*, int);
+  void (*saturation)(const double*, const double*, const Saturation&, double*, int);
+  void (*saturation_mix)(const double*, const double*, const Saturation&, const Saturation&, double,
+                         double*, int);
 };
 
 // True when TERRAMOB_VECTOR_LANES asks for the 2-lane kernels ("2"), so
@@ -80,10 +90,11 @@ const Kernels& Active() {
 #ifdef TERRAMOB_HAVE_AVX_KERNELS
     __builtin_cpu_init();
     if (!TwoLanesRequested() && __builtin_cpu_supports("avx")) {
-      return Kernels{4, avx::SinCos4, avx::Pow4, avx::Exp4, avx::Acos4, avx::Saturation4};
+      return Kernels{4,          avx::SinCos4,     avx::Pow4,          avx::Exp4,
+                     avx::Acos4, avx::Saturation4, avx::SaturationMix4};
     }
 #endif
-    return Kernels{2, SinCos2, Pow2, Exp2, Acos2, Saturation2};
+    return Kernels{2, SinCos2, Pow2, Exp2, Acos2, Saturation2, SaturationMix2};
   }();
   return kernels;
 }
@@ -190,20 +201,48 @@ void VectorAcos(const double* x, double* out, std::size_t n) {
 #endif
 }
 
-void VectorSaturation(const double* x, const double* y, double a, double b, double k, double* out,
-                      std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  const Kernels& kernels = Active();
-  const std::size_t lanes = kernels.lanes, whole = n / lanes, q = whole * lanes;
-  if (whole > 0) kernels.saturation(x, y, a, b, k, out, static_cast<int>(whole));
+namespace {
+
+// Runs kernel(x, y, out, blocks) over n values: the whole blocks in place,
+// then the tail through blocks padded with 0 (S(0, 0) = 0).
+template <typename Kernel>
+void ForPairBlocks(const double* x, const double* y, double* out, std::size_t n, Kernel kernel) {
+  const std::size_t lanes = Active().lanes, whole = n / lanes, q = whole * lanes;
+  if (whole > 0) kernel(x, y, out, static_cast<int>(whole));
   if (q == n) return;
-  double xp[kMaxLanes] = {}, yp[kMaxLanes] = {}, r[kMaxLanes];  // the tail, padded with 0
+  double xp[kMaxLanes] = {}, yp[kMaxLanes] = {}, r[kMaxLanes];
   std::copy(x + q, x + n, xp);
   std::copy(y + q, y + n, yp);
-  kernels.saturation(xp, yp, a, b, k, r, 1);
+  kernel(xp, yp, r, 1);
   std::copy(r, r + (n - q), out + q);
+}
+
+}  // namespace
+#endif
+
+void VectorSaturation(const double* x, const double* y, const Saturation& law, double* out,
+                      std::size_t n) {
+#if TERRAMOB_VECTOR_MATH_X86
+  const auto kernel = Active().saturation;
+  ForPairBlocks(x, y, out, n, [&](const double* xs, const double* ys, double* o, int blocks) {
+    kernel(xs, ys, law, o, blocks);
+  });
 #else
-  (void)x, (void)y, (void)a, (void)b, (void)k, (void)out, (void)n;
+  (void)x, (void)y, (void)law, (void)out, (void)n;
+  Unavailable();
+#endif
+}
+
+void VectorSaturationMix(const double* x, const double* y, const Saturation& first,
+                         const Saturation& second, double w, double* out, std::size_t n) {
+#if TERRAMOB_VECTOR_MATH_X86
+  const auto kernel = Active().saturation_mix;
+  ForPairBlocks(x, y, out, n, [&](const double* xs, const double* ys, double* o, int blocks) {
+    kernel(xs, ys, first, second, w, o, blocks);
+  });
+#else
+  (void)x, (void)y, (void)first, (void)second, (void)w, (void)out, (void)n;
   Unavailable();
 #endif
 }

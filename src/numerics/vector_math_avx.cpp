@@ -42,19 +42,32 @@ void Acos4(const double* x, double* out, int blocks) {
 // The operations of the scalar expression, each exact to IEEE rounding
 // (no contraction into fused multiply-adds: this file is not compiled for
 // FMA): |x| and -v and copysign by the sign bit, then / k, exp, 1 - e,
-// a + b y, the product.
-void Saturation4(const double* x, const double* y, double a, double b, double k, double* out,
-                 int blocks) {
+// a + y b, the product.
+inline __m256d Saturate(__m256d x, __m256d y, const Saturation& law) {
   const __m256d sign = _mm256_set1_pd(-0.0);
-  const __m256d a4 = _mm256_set1_pd(a), b4 = _mm256_set1_pd(b), k4 = _mm256_set1_pd(k);
-  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d magnitude = _mm256_andnot_pd(sign, x);
+  const __m256d e =
+      Sleef_expd4_u10(_mm256_xor_pd(sign, _mm256_div_pd(magnitude, _mm256_set1_pd(law.k))));
+  const __m256d strength =
+      _mm256_add_pd(_mm256_set1_pd(law.a), _mm256_mul_pd(y, _mm256_set1_pd(law.b)));
+  const __m256d value = _mm256_mul_pd(strength, _mm256_sub_pd(_mm256_set1_pd(1.0), e));
+  return _mm256_or_pd(_mm256_andnot_pd(sign, value), _mm256_and_pd(sign, x));
+}
+
+void Saturation4(const double* x, const double* y, const Saturation& law, double* out, int blocks) {
   for (int i = 0; i < 4 * blocks; i += 4) {
-    const __m256d xv = _mm256_loadu_pd(x + i);
-    const __m256d magnitude = _mm256_andnot_pd(sign, xv);
-    const __m256d e = Sleef_expd4_u10(_mm256_xor_pd(sign, _mm256_div_pd(magnitude, k4)));
-    const __m256d strength = _mm256_add_pd(a4, _mm256_mul_pd(_mm256_loadu_pd(y + i), b4));
-    const __m256d value = _mm256_mul_pd(strength, _mm256_sub_pd(one, e));
-    _mm256_storeu_pd(out + i, _mm256_or_pd(_mm256_andnot_pd(sign, value), _mm256_and_pd(sign, xv)));
+    _mm256_storeu_pd(out + i, Saturate(_mm256_loadu_pd(x + i), _mm256_loadu_pd(y + i), law));
+  }
+}
+
+// w S_second + (1 - w) S_first, as (w * second) + ((1 - w) * first).
+void SaturationMix4(const double* x, const double* y, const Saturation& first,
+                    const Saturation& second, double w, double* out, int blocks) {
+  const __m256d w4 = _mm256_set1_pd(w), rest = _mm256_set1_pd(1.0 - w);
+  for (int i = 0; i < 4 * blocks; i += 4) {
+    const __m256d xv = _mm256_loadu_pd(x + i), yv = _mm256_loadu_pd(y + i);
+    const __m256d s1 = Saturate(xv, yv, first), s2 = Saturate(xv, yv, second);
+    _mm256_storeu_pd(out + i, _mm256_add_pd(_mm256_mul_pd(w4, s2), _mm256_mul_pd(rest, s1)));
   }
 }
 

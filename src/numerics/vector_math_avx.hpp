@@ -4,6 +4,8 @@
 /// Plain functions of double arrays: no inline code shared with the rest of
 /// the library is compiled for AVX.
 
+#include "terramob/numerics/vector_math.hpp"  // Saturation: a plain struct, no inline code
+
 namespace terramob {
 namespace avx {
 
@@ -14,9 +16,10 @@ void SinCos4(const double* x, double* s, double* c, int blocks);
 void Pow4(const double* x, double y, double* out, int blocks);
 void Exp4(const double* x, double* out, int blocks);
 void Acos4(const double* x, double* out, int blocks);
-/// out = copysign((a + b y)(1 - exp(-(|x| / k))), x) (VectorSaturation).
-void Saturation4(const double* x, const double* y, double a, double b, double k, double* out,
-                 int blocks);
+/// out = S(x, y) and w S_second + (1 - w) S_first (VectorSaturation, VectorSaturationMix).
+void Saturation4(const double* x, const double* y, const Saturation& law, double* out, int blocks);
+void SaturationMix4(const double* x, const double* y, const Saturation& first,
+                    const Saturation& second, double w, double* out, int blocks);
 
 }  // namespace avx
 }  // namespace terramob

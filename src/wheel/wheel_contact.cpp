@@ -100,20 +100,20 @@ void PathPressures(const SoilPath& path, bool vector, const double* z, double* s
   }
 }
 
-/// Janosi-Hanamoto shear of one law at each point (T3),
-/// copysign((c + sigma tan phi)(1 - exp(-|j|/K)), j), with the mobilised
-/// fraction from SLEEF's exp at every |j|/K (VectorSaturation, one pass).
-/// Its error is below 2^-52 absolute (1 - exp(-x) in [0, 1), exp within 1
-/// ulp), so tau's is below 2^-52 s_max: far below anything the integrals
-/// resolve. (The scalar law's expm1 below x = 0.5 keeps the fraction's
-/// relative accuracy at tiny j, which a sum of stresses does not need;
-/// MODEL.md W8.)
-void LawShears(const ShearLaw& law, const double* sigma, const double* j, double* s,
-               std::size_t n) {
-  VectorSaturation(j, sigma, law.cohesion_Pa, law.tan_friction, law.shear_modulus_K_m, s, n);
+/// The vector path's form of a shear law (T3).
+Saturation SaturationOf(const ShearLaw& law) {
+  return Saturation{law.cohesion_Pa, law.tan_friction, law.shear_modulus_K_m};
 }
 
-/// tau[q] = TreadShear(sigma[q], j[q]) (T3, T4).
+/// tau[q] = TreadShear(sigma[q], j[q]) (T3, T4). The vector path takes the
+/// Janosi-Hanamoto shear copysign((c + sigma tan phi)(1 - exp(-|j|/K)), j)
+/// of each law, and their lug-ratio mix a rubber + (1 - a) soil, in one
+/// pass (VectorSaturation, VectorSaturationMix), with the mobilised
+/// fraction from SLEEF's exp at every |j|/K. Its error is below 2^-52
+/// absolute (1 - exp(-x) in [0, 1), exp within 1 ulp), so tau's is below
+/// 2^-52 s_max: far below anything the integrals resolve. (The scalar law's
+/// expm1 below x = 0.5 keeps the fraction's relative accuracy at tiny j,
+/// which a sum of stresses does not need; MODEL.md W8.)
 void TreadShears(const ContactSoil& soil, const double* sigma, const double* j, double* tau,
                  std::size_t n) {
   if (!soil.vector_math) {
@@ -122,12 +122,12 @@ void TreadShears(const ContactSoil& soil, const double* sigma, const double* j, 
     }
     return;
   }
-  LawShears(soil.soil_shear, sigma, j, tau, n);
-  if (soil.lug_ratio <= 0.0) return;
-  double rubber[kMaxPoints];
-  LawShears(soil.rubber_shear, sigma, j, rubber, n);
-  const double a = soil.lug_ratio;
-  for (std::size_t q = 0; q < n; ++q) tau[q] = a * rubber[q] + (1.0 - a) * tau[q];
+  if (soil.lug_ratio <= 0.0) {
+    VectorSaturation(j, sigma, SaturationOf(soil.soil_shear), tau, n);
+    return;
+  }
+  VectorSaturationMix(j, sigma, SaturationOf(soil.soil_shear), SaturationOf(soil.rubber_shear),
+                      soil.lug_ratio, tau, n);
 }
 
 void AddArcPoints(Sums* s, const SegmentPoints& p) {

@@ -47,13 +47,26 @@ void VectorExp(const double* x, double* out, std::size_t n);
 /// library's).
 void VectorAcos(const double* x, double* out, std::size_t n);
 
-/// out[q] = copysign((a + b y[q]) (1 - exp(-(|x[q]| / k))), x[q]), the
-/// exponential saturation of a shear law (MODEL.md T3: x the shear
-/// displacement, y the normal stress, a + b y the strength, k the shear
-/// modulus), in one pass over the values with the same operations in the
-/// same order as that expression computed one value at a time with
-/// VectorExp's exp: the same values, bit for bit. k > 0.
-void VectorSaturation(const double* x, const double* y, double a, double b, double k, double* out,
+/// The exponential saturation of a shear law (MODEL.md T3),
+/// S(x, y) = copysign((a + b y) (1 - exp(-(|x| / k))), x): x the shear
+/// displacement, y the normal stress, a + b y the strength, k > 0 the shear
+/// modulus.
+struct Saturation {
+  double a = 0.0;  ///< strength at y = 0 (cohesion)
+  double b = 0.0;  ///< strength per unit y (tan of the friction angle)
+  double k = 1.0;  ///< modulus, same unit as x
+};
+
+/// out[q] = S(x[q], y[q]), in one pass over the values with the operations
+/// of that expression in its order and VectorExp's exp: the same values,
+/// bit for bit, as the expression computed value by value with VectorExp.
+void VectorSaturation(const double* x, const double* y, const Saturation& law, double* out,
                       std::size_t n);
+
+/// out[q] = w S_second(x[q], y[q]) + (1 - w) S_first(x[q], y[q]) (two laws
+/// sharing a contact, MODEL.md T4), in one pass, bit for bit that
+/// expression of the two VectorSaturation values.
+void VectorSaturationMix(const double* x, const double* y, const Saturation& first,
+                         const Saturation& second, double w, double* out, std::size_t n);
 
 }  // namespace terramob

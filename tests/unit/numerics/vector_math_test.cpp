@@ -95,24 +95,33 @@ TEST_F(VectorMath, AcosWithinOneUlpAtEveryLengthInPlace) {
   EXPECT_EQ(zero_angle, 0.0);  // a rigid contour: no flat, theta_f = 0 exactly
 }
 
-// Bit for bit the expression computed value by value with VectorExp's exp
-// (the shear law of MODEL.md T3 on the vector path), at every length,
+// S(x, y) computed value by value with VectorExp's exp (the shear law of
+// MODEL.md T3 on the vector path).
+double ExpectedSaturation(double x, double y, const Saturation& law) {
+  double e = -(std::fabs(x) / law.k);
+  VectorExp(&e, &e, 1);
+  return std::copysign((law.a + y * law.b) * (1.0 - e), x);
+}
+
+// Bit for bit that expression, and the mix of two laws, at every length,
 // both signs and zero of x.
-TEST_F(VectorMath, SaturationIsTheExpressionWithVectorExpBitForBit) {
-  const double a = 1380.0, b = 0.661, k = 0.0203;
+TEST_F(VectorMath, SaturationAndItsMixAreTheExpressionBitForBit) {
+  const Saturation soil{1380.0, 0.661, 0.0203}, rubber{0.0, 0.503, 0.0102};
+  const double w = 0.3;
   for (std::size_t n = 1; n <= 17; ++n) {
-    std::vector<double> x(n), y(n), out(n, -9.0);
+    std::vector<double> x(n), y(n), one(n, -9.0), mix(n, -9.0);
     for (std::size_t q = 0; q < n; ++q) {
       x[q] = (q % 3 == 0 ? -1.0 : 1.0) * 0.013 * static_cast<double>(q);  // x[0] = -0
       y[q] = 1.0e3 + 4.1e4 * static_cast<double>(q);
     }
-    VectorSaturation(x.data(), y.data(), a, b, k, out.data(), n);
+    VectorSaturation(x.data(), y.data(), soil, one.data(), n);
+    VectorSaturationMix(x.data(), y.data(), soil, rubber, w, mix.data(), n);
     for (std::size_t q = 0; q < n; ++q) {
-      double e = -(std::fabs(x[q]) / k);
-      VectorExp(&e, &e, 1);
-      const double expected = std::copysign((a + y[q] * b) * (1.0 - e), x[q]);
-      EXPECT_EQ(out[q], expected) << "n " << n << " q " << q;
-      EXPECT_EQ(std::signbit(out[q]), std::signbit(x[q]));
+      const double s1 = ExpectedSaturation(x[q], y[q], soil);
+      const double s2 = ExpectedSaturation(x[q], y[q], rubber);
+      EXPECT_EQ(one[q], s1) << "n " << n << " q " << q;
+      EXPECT_EQ(std::signbit(one[q]), std::signbit(x[q]));
+      EXPECT_EQ(mix[q], w * s2 + (1.0 - w) * s1) << "n " << n << " q " << q;
     }
   }
 }

@@ -4,7 +4,7 @@
 /// Plain functions of double arrays: no inline code shared with the rest of
 /// the library is compiled for AVX.
 
-#include "terramob/numerics/vector_math.hpp"  // Saturation: a plain struct, no inline code
+#include "terramob/numerics/vector_math.hpp"  // Saturation: an aggregate, no inline code
 
 namespace terramob {
 namespace avx {

@@ -50,11 +50,12 @@ void VectorAcos(const double* x, double* out, std::size_t n);
 /// The exponential saturation of a shear law (MODEL.md T3),
 /// S(x, y) = copysign((a + b y) (1 - exp(-(|x| / k))), x): x the shear
 /// displacement, y the normal stress, a + b y the strength, k > 0 the shear
-/// modulus.
+/// modulus. A plain aggregate, without default member values, so that it
+/// has no constructor code: the file compiled for AVX includes it.
 struct Saturation {
-  double a = 0.0;  ///< strength at y = 0 (cohesion)
-  double b = 0.0;  ///< strength per unit y (tan of the friction angle)
-  double k = 1.0;  ///< modulus, same unit as x
+  double a;  ///< strength at y = 0 (cohesion)
+  double b;  ///< strength per unit y (tan of the friction angle)
+  double k;  ///< modulus, same unit as x
 };
 
 /// out[q] = S(x[q], y[q]), in one pass over the values with the operations

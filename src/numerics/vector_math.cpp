@@ -115,11 +115,11 @@ void ForBlocks(std::size_t n, std::size_t lanes, double pad, const double* x, Bl
   block(padded, q, 1, true);
 }
 
-// out[q] = f(x[q]) by a kernel of one argument (exp, acos), the tail padded
-// with 0 (a harmless argument of each).
-void ApplyUnary(void (*kernel)(const double*, double*, int), const double* x, double* out,
-                std::size_t n) {
-  ForBlocks(n, Active().lanes, 0.0, x, [&](const double* in, std::size_t q, int blocks, bool tail) {
+// out[q] = f(x[q]) by a kernel of one argument (exp, acos) of `lanes`
+// lanes, the tail padded with 0 (a harmless argument of each).
+void ApplyUnary(std::size_t lanes, void (*kernel)(const double*, double*, int), const double* x,
+                double* out, std::size_t n) {
+  ForBlocks(n, lanes, 0.0, x, [&](const double* in, std::size_t q, int blocks, bool tail) {
     if (!tail) return kernel(in, out + q, blocks);
     double r[kMaxLanes];
     kernel(in, r, 1);
@@ -185,7 +185,8 @@ void VectorPow(const double* x, double y, double* out, std::size_t n) {
 
 void VectorExp(const double* x, double* out, std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  ApplyUnary(Active().exp, x, out, n);
+  const Kernels& k = Active();
+  ApplyUnary(k.lanes, k.exp, x, out, n);
 #else
   (void)x, (void)out, (void)n;
   Unavailable();
@@ -194,7 +195,8 @@ void VectorExp(const double* x, double* out, std::size_t n) {
 
 void VectorAcos(const double* x, double* out, std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  ApplyUnary(Active().acos, x, out, n);
+  const Kernels& k = Active();
+  ApplyUnary(k.lanes, k.acos, x, out, n);
 #else
   (void)x, (void)out, (void)n;
   Unavailable();
@@ -204,11 +206,12 @@ void VectorAcos(const double* x, double* out, std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
 namespace {
 
-// Runs kernel(x, y, out, blocks) over n values: the whole blocks in place,
-// then the tail through blocks padded with 0 (S(0, 0) = 0).
+// Runs kernel(x, y, out, blocks) of `lanes` lanes over n values: the whole
+// blocks in place, then the tail through blocks padded with 0 (S(0, 0) = 0).
 template <typename Kernel>
-void ForPairBlocks(const double* x, const double* y, double* out, std::size_t n, Kernel kernel) {
-  const std::size_t lanes = Active().lanes, whole = n / lanes, q = whole * lanes;
+void ForPairBlocks(std::size_t lanes, const double* x, const double* y, double* out, std::size_t n,
+                   Kernel kernel) {
+  const std::size_t whole = n / lanes, q = whole * lanes;
   if (whole > 0) kernel(x, y, out, static_cast<int>(whole));
   if (q == n) return;
   double xp[kMaxLanes] = {}, yp[kMaxLanes] = {}, r[kMaxLanes];
@@ -224,10 +227,11 @@ void ForPairBlocks(const double* x, const double* y, double* out, std::size_t n,
 void VectorSaturation(const double* x, const double* y, const Saturation& law, double* out,
                       std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  const auto kernel = Active().saturation;
-  ForPairBlocks(x, y, out, n, [&](const double* xs, const double* ys, double* o, int blocks) {
-    kernel(xs, ys, law, o, blocks);
-  });
+  const Kernels& k = Active();
+  ForPairBlocks(k.lanes, x, y, out, n,
+                [&](const double* xs, const double* ys, double* o, int blocks) {
+                  k.saturation(xs, ys, law, o, blocks);
+                });
 #else
   (void)x, (void)y, (void)law, (void)out, (void)n;
   Unavailable();
@@ -237,10 +241,11 @@ void VectorSaturation(const double* x, const double* y, const Saturation& law, d
 void VectorSaturationMix(const double* x, const double* y, const Saturation& first,
                          const Saturation& second, double w, double* out, std::size_t n) {
 #if TERRAMOB_VECTOR_MATH_X86
-  const auto kernel = Active().saturation_mix;
-  ForPairBlocks(x, y, out, n, [&](const double* xs, const double* ys, double* o, int blocks) {
-    kernel(xs, ys, first, second, w, o, blocks);
-  });
+  const Kernels& k = Active();
+  ForPairBlocks(k.lanes, x, y, out, n,
+                [&](const double* xs, const double* ys, double* o, int blocks) {
+                  k.saturation_mix(xs, ys, first, second, w, o, blocks);
+                });
 #else
   (void)x, (void)y, (void)first, (void)second, (void)w, (void)out, (void)n;
   Unavailable();

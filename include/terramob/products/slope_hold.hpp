@@ -20,8 +20,8 @@
 /// in the usual case by that solve's first V3 residual, MODEL.md V3, "Slope
 /// hold's check"): if DP there is larger by more than drawbar_tolerance, DP
 /// peaks below the limit (slip sinkage) and a grid of slip_grid_points
-/// slips in (0, limit] finds the level peak i*; on a slope D is then the best DP of the grid slips
-/// i* - h, i*, i* + h (h the grid step). DP is flat at its peak, so the peak
+/// slips in (0, limit] finds the level peak i*; on a slope D is then the
+/// best DP of the grid slips i* - h, i*, i* + h (h the grid step). DP is flat at its peak, so the peak
 /// slip moving within one step changes D only to second order in h. When
 /// the level state at the limit is not mobile (immobilised, e.g. by slip
 /// sinkage at high slip), the grid is searched the same way: a slope the

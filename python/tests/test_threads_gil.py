@@ -24,9 +24,14 @@ def test_threads_change_nothing(vehicle, wide_design):
                        terramob.uq(vehicle, units, uncertainty, 300, seed=2, threads=3))
 
 
-def test_a_second_python_thread_runs_during_evaluate(vehicle, wide_design):
+def test_a_second_python_thread_runs_during_evaluate(vehicle):
     """With the GIL held for the whole call, a Python thread could not run
-    while the points are solved; released, it keeps ticking throughout."""
+    while the points are solved; released, it keeps ticking throughout.
+    The design has 8 times the wide design's 160 points, so that the call
+    lasts well beyond the 0.02 s the check needs (160 points took 0.02 s on
+    this project's machine)."""
+    ranges = read_csv_columns(open(os.path.join(DATA, "ranges_wide.csv")).read())
+    design = terramob.doe("sobol", 1280, ranges, seed=3)
     ticks = []
     stop = threading.Event()
 
@@ -39,7 +44,7 @@ def test_a_second_python_thread_runs_during_evaluate(vehicle, wide_design):
     ticker.start()
     try:
         start = time.perf_counter()
-        terramob.evaluate(vehicle, wide_design, threads=1)
+        terramob.evaluate(vehicle, design, threads=1)
         end = time.perf_counter()
     finally:
         stop.set()

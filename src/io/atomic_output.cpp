@@ -75,10 +75,15 @@ AtomicOutput::AtomicOutput(const std::string& path) : path_(path) {
   }
   target_path_ = target.path;  // a symbolic link's file: the link stays
   temp_path_ = target_path_ + ".tmp." + std::to_string(::getpid());
-  file_.open(temp_path_, std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!file_)
-    throw OutputError("cannot open '" + temp_path_ + "' for writing (output '" + path + "')");
+  // Listed before it exists: a signal between the open and the listing would
+  // leave the temporary behind. Removing a path not yet created is harmless.
   temporary_slot_ = RegisterTemporary(temp_path_.c_str());
+  file_.open(temp_path_, std::ios::out | std::ios::trunc | std::ios::binary);
+  if (!file_) {
+    ReleaseTemporary(temporary_slot_);
+    temporary_slot_ = -1;
+    throw OutputError("cannot open '" + temp_path_ + "' for writing (output '" + path + "')");
+  }
 }
 
 AtomicOutput::~AtomicOutput() {

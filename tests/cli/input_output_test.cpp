@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -194,8 +195,8 @@ TEST(SameFileInAndOut, IsRefusedAndTheInputKept) {
       {"gonogo --vehicle fed_alpha --units " + units + " --out " + dir.path() + "/./units.csv",
        units},
       {"speed --vehicle fed_alpha --units " + units + " --out " + units, units},
-      {"uq --vehicle fed_alpha --units " + units + " --samples 4 --uncertainty " +
-           phi_only + " --out " + units,
+      {"uq --vehicle fed_alpha --units " + units + " --samples 4 --uncertainty " + phi_only +
+           " --out " + units,
        units},
       {"doe --design factorial --base-terrain krc_cgs_dry_2018_06_05 --ranges " + ranges +
            " --out " + ranges,
@@ -265,13 +266,19 @@ TEST(InterruptedRun, LeavesNoTemporaryFile) {
                                          "1",
                                          "--out",
                                          out};
-  for (int signal : {SIGINT, SIGTERM, SIGHUP}) {
-    SCOPED_TRACE(signal);
+  // The signal is sent the moment the temporary appears, found by polling
+  // without a pause. Were the temporary listed for the handler only after it
+  // is created, about 6 % of such runs would leave it behind.
+  constexpr int kRunsPerSignal = 30;
+  for (int run = 0; run < 3 * kRunsPerSignal; ++run) {
+    const int signal = std::array<int, 3>{SIGINT, SIGTERM, SIGHUP}[run % 3];
+    SCOPED_TRACE("signal " + std::to_string(signal) + ", run " + std::to_string(run));
     const pid_t pid = SpawnCli(args);
     ASSERT_GT(pid, 0);
     const std::string temporary = out + ".tmp." + std::to_string(pid);
-    for (int k = 0; k < 2000 && !std::filesystem::exists(temporary); ++k) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (!std::filesystem::exists(temporary) && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::yield();
     }
     ASSERT_TRUE(std::filesystem::exists(temporary));
     ::kill(pid, signal);

@@ -24,8 +24,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-using ::testing::ThrowsMessage;
 using testing::ReadWholeFile;
+using ::testing::ThrowsMessage;
 
 // Reads a FIFO to its end on a thread, as the other end of a pipe would.
 class FifoReader {
@@ -100,6 +100,34 @@ TEST(OutputTarget, AtomicOutputThroughASymbolicLinkReplacesItsFileAndKeepsTheLin
   out.Commit();
   EXPECT_TRUE(fs::is_symlink(link));
   EXPECT_EQ(ReadWholeFile(file), "new\n");
+}
+
+// What a terminating signal's handler removes: every temporary not yet
+// committed, from the moment it exists; a failed open leaves nothing listed.
+TEST(OutputTarget, RemoveTemporaryOutputsRemovesAnOpenTemporaryAndKeepsTheTarget) {
+  const testing::TempDir dir;
+  const std::string file = dir.path() + "/out.csv";
+  std::ofstream(file) << "old\n";
+  AtomicOutput out(file);
+  out.stream() << "partial\n";
+  ASSERT_TRUE(fs::exists(out.temp_path()));
+  RemoveTemporaryOutputs();
+  EXPECT_FALSE(fs::exists(out.temp_path()));
+  EXPECT_EQ(ReadWholeFile(file), "old\n");
+}
+
+TEST(OutputTarget, AFailedOpenLeavesNoTemporaryListed) {
+  const testing::TempDir dir;
+  const std::string blocked = dir.path() + "/missing/out.csv";
+  EXPECT_THROW(AtomicOutput{blocked}, OutputError);
+  // A stale listing would let RemoveTemporaryOutputs() unlink through a freed
+  // path; 64 failed opens would also use up every slot.
+  for (int k = 0; k < 70; ++k) EXPECT_THROW(AtomicOutput{blocked}, OutputError);
+  const std::string file = dir.path() + "/out.csv";
+  AtomicOutput out(file);
+  ASSERT_TRUE(fs::exists(out.temp_path()));
+  RemoveTemporaryOutputs();
+  EXPECT_FALSE(fs::exists(out.temp_path()));
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "terramob/core/error.hpp"
 #include "core/number_format.hpp"
+#include "products/zero_drawbar_grade.hpp"
 #include "terramob/numerics/root_finding.hpp"
 
 namespace terramob {
@@ -193,6 +194,13 @@ void SearchEquilibriumGrade(const VehicleModel& model, const SlopeHoldLevel& lev
   out->reason = "traction";
   if (std::fabs(d_best) <= options.drawbar_tolerance) {
     SetEquilibriumGrade(0.0, out);
+    return;
+  }
+  // The slope as V3's unknown first (zero_drawbar_grade.hpp); the bracket
+  // of D where that cannot decide.
+  double alpha = 0.0;
+  if (SolveGradeAtZeroDrawbar(model, level, options, &alpha, &out->solves)) {
+    SetEquilibriumGrade(alpha, out);
     return;
   }
   const Bracket bracket = FindBracket(search, d_best);

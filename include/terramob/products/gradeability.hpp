@@ -26,11 +26,18 @@
 /// mobile (immobilised, axle lift-off by the slope itself, not converged)
 /// counts as not climbable, so when such a region begins before the
 /// traction limit the answer is its edge (to angle_tolerance_rad) and
-/// `reason` names it.
-/// Cost: 2 Solve calls on level ground plus typically 2-3 on slopes, warm
-/// started from the nearest state; 3 in all on a friction-only hard surface.
-/// The edge of an immobilised or lift-off region costs about 20 more
-/// (bisection across the jump of D). Thread-safe (the model is const).
+/// `reason` names it. Before that search, where the limit alone is searched
+/// and its state is mobile, the slope itself is taken as V3's unknown with
+/// the drawbar held at 0 (products/zero_drawbar_grade.hpp; docs/MODEL.md V3,
+/// "Gradeability with the slope as the unknown"): one residual a step,
+/// usually 3, instead of a V3 solve a probe; the search above decides
+/// wherever that cannot.
+/// Cost: 2 Solve calls on level ground plus typically 3 SolveAtDrawbar
+/// residuals on slopes (2-3 Solve calls where the bracketed search
+/// decides), warm started from the nearest state; 3 calls in all on a
+/// friction-only hard surface (one residual on the slope). The edge of an
+/// immobilised or lift-off region costs about 20 more (bisection across
+/// the jump of D). Thread-safe (the model is const).
 
 #include <string>
 

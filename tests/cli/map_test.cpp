@@ -28,7 +28,6 @@
 #include "support/run_cli.hpp"
 #include "support/temp_dir.hpp"
 #include "terramob/io/terrain_db_reader.hpp"
-#include "terramob/io/vehicle_reader.hpp"
 #include "terramob/products/go_nogo.hpp"
 #include "terramob/products/speed_made_good.hpp"
 #include "terramob/studies/map_reason.hpp"
@@ -59,10 +58,7 @@ const char* const kTerrains[] = {"krc_fgs_dry_2018_06_05", "krc_fgs_wet_2018_06_
 
 const TerrainDatabase& Db() { return testing::BundledTerrainDb(); }
 
-const VehicleParams& FedAlpha() {
-  static const VehicleParams v = ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
-  return v;
-}
+const VehicleParams& FedAlpha() { return testing::BundledFedAlpha(); }
 
 const SpeedVehicle& FedAlphaSpeed() {
   static const SpeedVehicle v(FedAlpha());

@@ -11,18 +11,12 @@
 #include <tuple>
 
 #include "support/bundled_data.hpp"
-#include "terramob/io/vehicle_reader.hpp"
 #include "terramob/products/go_nogo.hpp"
 
 namespace terramob {
 namespace {
 
-const std::string kSource = TERRAMOB_SOURCE_DIR;
-
-const VehicleParams& FedAlpha() {
-  static const VehicleParams v = ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
-  return v;
-}
+const VehicleParams& FedAlpha() { return testing::BundledFedAlpha(); }
 
 // D(alpha) at the limit: the full V3 solve on the slope (gradeability.hpp).
 double D(const VehicleModel& model, double slip, double alpha) {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
+#include "support/bundled_data.hpp"
 #include "support/fixtures.hpp"
 #include "terramob/io/uncertainty_reader.hpp"
-#include "terramob/io/vehicle_reader.hpp"
 #include "terramob/model/terrain_columns.hpp"
 #include "terramob/products/go_nogo.hpp"
 #include "terramob/studies/uq.hpp"
@@ -19,10 +19,7 @@ namespace {
 
 const std::string kSource = TERRAMOB_SOURCE_DIR;
 
-const VehicleParams& FedAlpha() {
-  static const VehicleParams v = ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini");
-  return v;
-}
+const VehicleParams& FedAlpha() { return testing::BundledFedAlpha(); }
 
 // phi, kphi and K drawn as in uq's test file (cv 0.1, 0.3, 0.2), and the slope.
 const std::vector<ParameterUncertainty>& Uncertainties() {

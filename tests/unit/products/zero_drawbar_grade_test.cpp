@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "support/bundled_data.hpp"
+#include "terramob/io/vehicle_reader.hpp"
 #include "terramob/products/go_nogo.hpp"
 
 namespace terramob {
@@ -74,6 +75,26 @@ INSTANTIATE_TEST_SUITE_P(
                                          "krc_fgs_dry_2018_06_29", "krc_fgs_wet_2018_06_29",
                                          "krc_cgs_dry_2018_06_29"),
                        ::testing::Values(0.2, 0.9)));
+
+// The compliant axle loads of three or more axles (V1) and a towed axle:
+// the same root, within the tolerance, at every limit.
+TEST(ZeroDrawbarGradeMultiAxle, HoldsDWithinTheToleranceAtItsSlope) {
+  const std::string data = std::string(TERRAMOB_SOURCE_DIR) + "/tests/data/";
+  for (const char* name : {"three_axle", "four_axle", "six_axle", "towed_axle"}) {
+    const VehicleParams vehicle = ReadVehicleFile(data + name + ".ini");
+    for (const char* id : {"krc_cgs_dry_2018_06_05", "krc_2ns_sand_2018_06_01"}) {
+      const VehicleModel model(vehicle, testing::BundledTerrainDb().Find(id));
+      for (double limit : {0.3, 0.9}) {
+        SCOPED_TRACE(std::string(name) + " on " + id + " at " + std::to_string(limit));
+        const SlopeHoldLevel level = SolveGoNoGoLevel(model, limit);
+        double alpha = 0.0;
+        int solves = 0;
+        ASSERT_TRUE(SolveGradeAtZeroDrawbar(model, level, {}, &alpha, &solves));
+        EXPECT_LE(std::fabs(D(model, limit, alpha)), GradeabilityOptions{}.drawbar_tolerance);
+      }
+    }
+  }
+}
 
 SlopeHoldLevel CgsDryLevel(const VehicleModel& model) { return SolveGoNoGoLevel(model, 0.9); }
 

@@ -10,8 +10,7 @@ std::string TrimBlanks(const std::string& text) {
 }
 
 bool HasEdgeBlanks(const std::string& text) {
-  auto blank = [](char ch) { return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n'; };
-  return !text.empty() && (blank(text.front()) || blank(text.back()));
+  return !text.empty() && (IsBlank(text.front()) || IsBlank(text.back()));
 }
 
 const std::string& TrimBlanks(const std::string& text, std::string* scratch) {

@@ -5,6 +5,9 @@
 
 namespace terramob {
 
+/// A blank of TrimBlanks: a space, a tab, a carriage return or a newline.
+inline bool IsBlank(char ch) { return ch == ' ' || ch == '\t' || ch == '\r' || ch == '\n'; }
+
 /// `text` without leading and trailing spaces, tabs, carriage returns and newlines.
 std::string TrimBlanks(const std::string& text);
 

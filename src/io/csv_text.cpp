@@ -43,6 +43,7 @@ std::string ReadQuotedField(const std::string& text, std::size_t* pos, const std
 
 std::vector<std::string> SplitCsvLine(const std::string& text, const std::string& file, long line) {
   std::vector<std::string> fields;
+  fields.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1);
   std::size_t pos = 0;
   while (true) {
     const std::size_t column = fields.size() + 1;
@@ -53,11 +54,17 @@ std::vector<std::string> SplitCsvLine(const std::string& text, const std::string
       }
     } else {
       const std::size_t end = std::min(text.find(',', pos), text.size());
-      std::string field = text.substr(pos, end - pos);
-      if (field.find('"') != std::string::npos) {
-        ThrowCsvError(file, line, column, "a '\"' inside an unquoted field '" + field + "'");
+      const auto first = text.begin() + static_cast<std::ptrdiff_t>(pos);
+      const auto last = text.begin() + static_cast<std::ptrdiff_t>(end);
+      if (std::find(first, last, '"') != last) {
+        ThrowCsvError(file, line, column,
+                      "a '\"' inside an unquoted field '" + text.substr(pos, end - pos) + "'");
       }
-      fields.push_back(TrimBlanks(field));
+      // The field as TrimBlanks gives it, copied once.
+      std::size_t begin = pos, stop = end;
+      while (begin < stop && IsBlank(text[begin])) ++begin;
+      while (stop > begin && IsBlank(text[stop - 1])) --stop;
+      fields.emplace_back(text, begin, stop - begin);
       pos = end;
     }
     if (pos >= text.size()) return fields;

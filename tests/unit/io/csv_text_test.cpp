@@ -53,6 +53,9 @@ TEST(CsvLine, SplitsPlainAndQuotedFields) {
   EXPECT_THAT(SplitCsvLine("a,", "f", 1), ElementsAre("a", ""));
   EXPECT_THAT(SplitCsvLine("", "f", 1), ElementsAre(""));
   EXPECT_THAT(SplitCsvLine(" a , b ", "f", 1), ElementsAre("a", "b"));
+  // Every blank TrimBlanks cuts, at either end; a field of blanks is empty.
+  EXPECT_THAT(SplitCsvLine("\t a\r,  ,b\n, \t ", "f", 1), ElementsAre("a", "", "b", ""));
+  EXPECT_THAT(SplitCsvLine("1.25 x ,a b", "f", 1), ElementsAre("1.25 x", "a b"));
   EXPECT_THAT(SplitCsvLine("x,\"Wong, Table 2.3\",1", "f", 1),
               ElementsAre("x", "Wong, Table 2.3", "1"));
   EXPECT_THAT(SplitCsvLine("\"say \"\"hi\"\"\",\"\"", "f", 1), ElementsAre("say \"hi\"", ""));
@@ -63,6 +66,9 @@ TEST(CsvLine, ErrorsNameFileLineAndColumn) {
               ThrowsMessage<InputError>(HasSubstr("x.csv:7: column 2: unterminated quoted field")));
   EXPECT_THAT([] { SplitCsvLine("a,b\"c", "x.csv", 7); },
               ThrowsMessage<InputError>(HasSubstr("x.csv:7: column 2: a '\"' inside")));
+  // The field as written, blanks and all.
+  EXPECT_THAT([] { SplitCsvLine("a, b\"c ,d", "x.csv", 7); },
+              ThrowsMessage<InputError>(HasSubstr("unquoted field ' b\"c '")));
   EXPECT_THAT([] { SplitCsvLine("\"a\"b,c", "x.csv", 7); },
               ThrowsMessage<InputError>(HasSubstr("column 1: text after the closing quote")));
 }

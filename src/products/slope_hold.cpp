@@ -30,8 +30,7 @@ VehicleState SolveCounted(const VehicleModel& model, double slip, double alpha, 
 bool CheckPassesAtFirstResidual(const VehicleModel& model, double check_slip,
                                 const VehicleState& at_limit, const GradeabilityOptions& options,
                                 int* solves) {
-  constexpr double kMaxResidualSlope = -0.5;
-  if (!(at_limit.residual_slope <= kMaxResidualSlope) ||
+  if (!(at_limit.residual_slope <= kMaxBoundingResidualSlope) ||
       options.drawbar_tolerance < 2.0 * model.options().drawbar_tolerance) {
     return false;
   }

@@ -7,23 +7,23 @@ namespace terramob {
 
 bool SolveGradeAtZeroDrawbar(const VehicleModel& model, const SlopeHoldLevel& level,
                              const GradeabilityOptions& options, double* alpha_rad, int* solves) {
-  // As the slope-hold check's first residual (slope_hold.cpp): below this
-  // residual slope 2|r| no longer bounds |D|.
-  constexpr double kMaxResidualSlope = -0.5;
   constexpr int kMaxSteps = 8;
   const VehicleState& at_limit = level.at_limit;
+  // Above that residual slope 2|r| no longer bounds |D| (slope_hold.hpp).
   if (level.slips.size() != 1 || at_limit.status != VehicleStatus::kOk ||
-      !(at_limit.residual_slope <= kMaxResidualSlope)) {
+      !(at_limit.residual_slope <= kMaxBoundingResidualSlope)) {
     return false;
   }
   const double max_slope_rad = options.max_slope_deg * M_PI / 180.0;
-  const double tolerance = 0.5 * options.drawbar_tolerance;
+  const double tolerance =
+      -kMaxBoundingResidualSlope * options.drawbar_tolerance;  // 2|r| within it
   double a0 = 0.0, r0 = at_limit.DrawbarCoeff();
   double a1 = std::atan(r0);
-  VehicleState warm = at_limit;
+  VehicleState last;  // the latest residual's state, the next one's warm start
+  const VehicleState* warm = &at_limit;
   for (int step = 0; step < kMaxSteps; ++step) {
     if (!(std::fabs(a1) < max_slope_rad)) return false;
-    VehicleState s = model.SolveAtDrawbar(at_limit.slip, a1, 0.0, &warm);
+    VehicleState s = model.SolveAtDrawbar(at_limit.slip, a1, 0.0, warm);
     ++*solves;
     if (s.status != VehicleStatus::kOk) return false;
     const double r1 = s.drawbar_N / s.weight_N;
@@ -36,7 +36,8 @@ bool SolveGradeAtZeroDrawbar(const VehicleModel& model, const SlopeHoldLevel& le
     a0 = a1;
     r0 = r1;
     a1 -= r1 / slope;
-    warm = std::move(s);
+    last = std::move(s);
+    warm = &last;
   }
   return false;
 }

@@ -73,6 +73,14 @@ struct SlopeHoldLevel {
   int solves = 0;  ///< VehicleModel::Solve / SolveAtDrawbar calls made for the choice
 };
 
+/// [-] The largest V3 residual slope dg/dDP at which one residual g(DP)
+/// bounds the equilibrium: |DP_eq - DP| = |g| / |dg/dDP| <= 2 |g| (MODEL.md
+/// V3, "Slope hold's check" and "Gradeability with the slope as the
+/// unknown"), the limit state's own slope standing for the slope near it.
+/// The slope-hold check and the zero-drawbar gradeability
+/// (products/zero_drawbar_grade.hpp) are taken only below it.
+constexpr double kMaxBoundingResidualSlope = -0.5;
+
 /// Chooses the slips (header) from the level state at the limit, as
 /// SolveWithoutHitchLiftOff(model, limit, 0) gives it. Pre:
 /// at_limit.slope_rad == 0. Cost: one solve (the check) when DP peaks at the

@@ -6,9 +6,9 @@
 #include <utility>
 #include <vector>
 
-#include "terramob/core/error.hpp"
 #include "core/number_format.hpp"
 #include "products/zero_drawbar_grade.hpp"
+#include "terramob/core/error.hpp"
 #include "terramob/numerics/root_finding.hpp"
 
 namespace terramob {
@@ -95,10 +95,10 @@ double BestLevelCoeff(const SlopeHoldLevel& level) {
 
 void CheckLevelState(const VehicleState& level) {
   if (!(level.slip > 0.0 && level.slip <= 1.0) || level.slope_rad != 0.0) {
-    ThrowBadOption("level state",
-                   "slip " + FormatNumber(level.slip) + ", slope " + FormatNumber(level.slope_rad) +
-                       " rad",
-                   "a level-ground state (slope 0) at a slip limit in (0, 1]");
+    ThrowBadOption(
+        "level state",
+        "slip " + FormatNumber(level.slip) + ", slope " + FormatNumber(level.slope_rad) + " rad",
+        "a level-ground state (slope 0) at a slip limit in (0, 1]");
   }
 }
 
@@ -171,9 +171,9 @@ void SetEquilibriumGrade(double alpha, GradeabilityResult* out) {
 // GradeabilityOptions::angle_tolerance_rad, with the reason of the region.
 void SolveBracket(SlopeSearch& search, const Bracket& bracket, GradeabilityResult* out) {
   const GradeabilityOptions& o = search.options();
-  const RootResult root = SolveBrent(search, bracket.lo, bracket.f_lo, bracket.hi, bracket.f_hi,
-                                     o.drawbar_tolerance, o.angle_tolerance_rad,
-                                     kMaxBrentEvaluations);
+  const RootResult root =
+      SolveBrent(search, bracket.lo, bracket.f_lo, bracket.hi, bracket.f_hi, o.drawbar_tolerance,
+                 o.angle_tolerance_rad, kMaxBrentEvaluations);
   const bool traction_root = std::fabs(root.fx) <= o.drawbar_tolerance;
   SetEquilibriumGrade(traction_root ? root.x : search.climbable(), out);
   if (!traction_root && !root.converged) {
@@ -230,10 +230,12 @@ void SearchEquilibriumGrade(const VehicleModel& model, const SlopeHoldLevel& lev
 
 void Validate(const GradeabilityOptions& o) {
   if (!(o.max_slope_deg > 0.0 && o.max_slope_deg < 90.0)) {
-    ThrowBadOption("GradeabilityOptions::max_slope_deg", o.max_slope_deg, "an angle in (0, 90) deg");
+    ThrowBadOption("GradeabilityOptions::max_slope_deg", o.max_slope_deg,
+                   "an angle in (0, 90) deg");
   }
   if (!(o.slip_check_step > 0.0 && o.slip_check_step < 1.0)) {
-    ThrowBadOption("GradeabilityOptions::slip_check_step", o.slip_check_step, "a slip step in (0, 1)");
+    ThrowBadOption("GradeabilityOptions::slip_check_step", o.slip_check_step,
+                   "a slip step in (0, 1)");
   }
   if (o.slip_grid_points < 2 || o.slip_grid_points > 1000) {
     ThrowBadOption("GradeabilityOptions::slip_grid_points", std::to_string(o.slip_grid_points),

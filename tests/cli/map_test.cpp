@@ -466,14 +466,13 @@ TEST_F(MapTest, AProblemFileGivesUqsProbabilityAndAnUncertaintyFileThereItsOwnMa
   testing::WriteTestRaster(units, small, GDT_Byte, std::vector<std::int32_t>(12, 1));
   testing::WriteTestRaster(slope, small, GDT_Float32, std::vector<double>(12, 44.0));
   const std::string legend = dir_.Write("wet.csv", "value,terrain_id\n1,krc_fgs_wet_2018_06_05\n");
-  const std::string problem = dir_.Write(
-      "p.csv",
-      "parameter,distribution,mean,sd,cv,min,max\n"
-      "phi_deg,truncated-normal,,3,,20,40\n"
-      "kphi_kN_per_m^(n+2),lognormal,,,0.3,,\n"
-      "K_cm,uniform,,,,2,4\n"
-      "rank_correlation,phi_deg,kphi_kN_per_m^(n+2)\n"
-      "phi_deg,1,0.5\nkphi_kN_per_m^(n+2),0.5,1\n");
+  const std::string problem = dir_.Write("p.csv",
+                                         "parameter,distribution,mean,sd,cv,min,max\n"
+                                         "phi_deg,truncated-normal,,3,,20,40\n"
+                                         "kphi_kN_per_m^(n+2),lognormal,,,0.3,,\n"
+                                         "K_cm,uniform,,,,2,4\n"
+                                         "rank_correlation,phi_deg,kphi_kN_per_m^(n+2)\n"
+                                         "phi_deg,1,0.5\nkphi_kN_per_m^(n+2),0.5,1\n");
   const std::string base = "map --vehicle fed_alpha --units-raster " + units + " --legend " +
                            legend + " --slope-raster " + slope +
                            " --samples 64 --seed 5 --cutoff-kmh 0 --out ";
@@ -500,8 +499,8 @@ TEST_F(MapTest, AProblemFileGivesUqsProbabilityAndAnUncertaintyFileThereItsOwnMa
     EXPECT_EQ(testing::ReadWholeFile(a + "/" + file), testing::ReadWholeFile(b + "/" + file))
         << file;
   }
-  const testing::CliRun both = RunCli(base + dir_.path() + "/c --problem " + problem +
-                                      " --uncertainty " + uncertainty);
+  const testing::CliRun both =
+      RunCli(base + dir_.path() + "/c --problem " + problem + " --uncertainty " + uncertainty);
   EXPECT_EQ(both.exit_code, 2);
   EXPECT_THAT(both.err, HasSubstr("either --uncertainty FILE or --problem FILE"));
 }
@@ -575,8 +574,9 @@ TEST_F(MapTest, BadInputsExitTwoNamingTheFileAndWriteNothing) {
                 {"s.csv:2: field 'parameter' = 'slope_pct'"});
   // No silent loss, as uq: kphi on the keq-form unit 'dry' (KRC 5 June FGS).
   ExpectRefused(base + " --dem " + dem_ + " --samples 4 --uncertainty " +
-                    dir_.Write("k.csv", "parameter,distribution,cv\n"
-                                        "kphi_kN_per_m^(n+2),lognormal,0.3\n"),
+                    dir_.Write("k.csv",
+                               "parameter,distribution,cv\n"
+                               "kphi_kN_per_m^(n+2),lognormal,0.3\n"),
                 {"unit 'dry': ", "k.csv:2: field 'parameter' = 'kphi_kN_per_m^(n+2)'",
                  "terrain 'krc_fgs_dry_2018_06_05' is keq-form", "use keq_kN_per_m^(n+2)"});
   ExpectRefused(base + " --dem " + dem_ + " --direction sideways",

@@ -21,11 +21,10 @@
 /// hold's check"): if DP there is larger by more than drawbar_tolerance, DP
 /// peaks below the limit (slip sinkage) and a grid of slip_grid_points
 /// slips in (0, limit] finds the level peak i*; on a slope D is then the
-/// best DP of the grid slips i* - h, i*, i* + h (h the grid step). DP is flat at its peak, so the peak
-/// slip moving within one step changes D only to second order in h. When
-/// the level state at the limit is not mobile (immobilised, e.g. by slip
-/// sinkage at high slip), the grid is searched the same way: a slope the
-/// vehicle holds at a lower slip is held. With no mobile grid state the
+/// best DP of the grid slips i* - h, i*, i* + h (h the grid step). DP is flat at its peak, so the
+/// peak slip moving within one step changes D only to second order in h. When the level state at
+/// the limit is not mobile (immobilised, e.g. by slip sinkage at high slip), the grid is searched
+/// the same way: a slope the vehicle holds at a lower slip is held. With no mobile grid state the
 /// limit alone is kept (nothing holds any slope).
 ///
 /// Drawbar lift-off: a V3 state whose drawbar pull lifts an axle through the

@@ -11,19 +11,27 @@
 namespace terramob {
 namespace {
 
+// [-] the start of the 20 % state's V3 as a fraction of DP at 90 % (MODEL.md
+// V3, "Warm start of batch's 20 % state"): DP(20 %)/DP(90 %) of the FED-Alpha
+// lies in 0.72-0.80 about CGS dry and mostly in 0.6-0.97 over the wide
+// design (1st-99th percentiles, docs/PERFORMANCE.md); a start within about
+// 0.01 W of the answer saves one V3 residual. A start only: the solve ends
+// on its own tolerance.
+constexpr double kLowSlipDrawbarStart = 0.8;
+
 // The products of a model that could be built, the Go/NoGo part at `slip_limit`.
 void EvaluateModel(const VehicleModel& model, double slope_pct, const SpeedVehicle* speed,
                    double slip_limit, BatchOutcome* out) {
-  const VehicleState low = SolveWithoutHitchLiftOff(model, kBatchLowSlip, 0.0);
+  // The level states at 90 % of the named columns; at the default limit the
+  // gradeability and the Go/NoGo verdict share them.
+  const SlopeHoldLevel hold90 = SolveGoNoGoLevel(model, kBatchHighSlip);
+  const VehicleState& high = hold90.at_limit;
+  const VehicleState low = SolveBatchLowSlipLevel(model, high);
   if (low.status == VehicleStatus::kOk) {
     out->dp_coeff_20 = low.DrawbarCoeff();
   } else {
     out->status[BatchPart::kSlip20] = low.status;
   }
-  // The level states at 90 % of the named columns; at the default limit the
-  // gradeability and the Go/NoGo verdict share them.
-  const SlopeHoldLevel hold90 = SolveGoNoGoLevel(model, kBatchHighSlip);
-  const VehicleState& high = hold90.at_limit;
   if (high.status == VehicleStatus::kOk) {
     out->dp_coeff_90 = high.DrawbarCoeff();
     out->thrust_coeff_90 = high.ThrustCoeff();
@@ -69,6 +77,12 @@ void EvaluateModel(const VehicleModel& model, double slope_pct, const SpeedVehic
 
 }  // namespace
 
+VehicleState SolveBatchLowSlipLevel(const VehicleModel& model, const VehicleState& high) {
+  if (high.status != VehicleStatus::kOk) return SolveWithoutHitchLiftOff(model, kBatchLowSlip, 0.0);
+  return SolveWithoutHitchLiftOff(model, kBatchLowSlip, 0.0, kLowSlipDrawbarStart * high.drawbar_N,
+                                  &high);
+}
+
 void CheckBatchSlipLimit(double slip_limit) {
   if (!(slip_limit > 0.0 && slip_limit <= 1.0)) {
     ThrowBadOption("BatchOptions::slip_limit", slip_limit, "a slip limit in (0, 1]");
@@ -109,12 +123,18 @@ std::string ToString(const BatchStatus& status) {
 }
 
 const std::vector<std::string>& BatchResultColumns() {
-  static const std::vector<std::string> columns = {"dp_coeff_20",           "dp_coeff_90",
-                                                   "thrust_coeff_90",       "resistance_coeff_90",
-                                                   "rut_depth_90_m",        "grade_rule_90_pct",
-                                                   "grade_equilibrium_pct", "go_rule",
-                                                   "go_equilibrium",        "status",
-                                                   "speed_kmh",             "limited_by",
+  static const std::vector<std::string> columns = {"dp_coeff_20",
+                                                   "dp_coeff_90",
+                                                   "thrust_coeff_90",
+                                                   "resistance_coeff_90",
+                                                   "rut_depth_90_m",
+                                                   "grade_rule_90_pct",
+                                                   "grade_equilibrium_pct",
+                                                   "go_rule",
+                                                   "go_equilibrium",
+                                                   "status",
+                                                   "speed_kmh",
+                                                   "limited_by",
                                                    "dp_coeff_slope_equilibrium",
                                                    "margin",
                                                    "reason"};

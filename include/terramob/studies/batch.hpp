@@ -4,7 +4,8 @@
 ///
 /// Per point, with the vehicle on the point's terrain (all solves from
 /// SolveWithoutHitchLiftOff, as gradeability and Go/NoGo use them):
-///   dp_coeff_20            DP/W on level ground at 20 % slip (V3)
+///   dp_coeff_20            DP/W on level ground at 20 % slip (V3, started
+///                          from the 90 % state: SolveBatchLowSlipLevel)
 ///   dp_coeff_90            DP/W on level ground at 90 % slip
 ///   thrust_coeff_90        F/W there
 ///   resistance_coeff_90    R/W = (F - DP)/W there
@@ -101,13 +102,20 @@ struct BatchOutcome {
   std::optional<double> grade_equilibrium_pct;  ///< [%]
   bool go_rule = false;
   bool go_equilibrium = false;
-  BatchStatus status;  ///< see the header comment
-  std::optional<double> speed_kmh;  ///< [km/h] none without a powertrain
-  const char* limited_by = "";      ///< static string, "" without a powertrain
+  BatchStatus status;                                ///< see the header comment
+  std::optional<double> speed_kmh;                   ///< [km/h] none without a powertrain
+  const char* limited_by = "";                       ///< static string, "" without a powertrain
   std::optional<double> dp_coeff_slope_equilibrium;  ///< [-] nullopt when no slope state is mobile
   std::optional<double> margin;                      ///< [-] nullopt for an invalid terrain
   const char* reason = "";  ///< static string: GoNoGoResult::reason, or "invalid-terrain"
 };
+
+/// The level state at kBatchLowSlip of the dp_coeff_20 column:
+/// SolveWithoutHitchLiftOff at that slip, its V3 started from `high` (the
+/// level state at kBatchHighSlip of the same model) when that is mobile
+/// (docs/MODEL.md V3, "Warm start of batch's 20 % state"), else cold. The
+/// same equilibrium as the cold solve within the V3 tolerance. Thread-safe.
+VehicleState SolveBatchLowSlipLevel(const VehicleModel& model, const VehicleState& high);
 
 /// Evaluates one point. Never throws for a physical outcome or a terrain the
 /// model refuses (status "invalid-terrain: ..."). Thread-safe.

@@ -1,8 +1,6 @@
 // Batch evaluation of points files (FORMATS.md P4): the products of one point,
 // statuses, order and thread independence, streaming resume after SIGKILL.
 
-#include "terramob/io/batch_run.hpp"
-#include "terramob/io/batch_writer.hpp"
 #include "terramob/studies/batch.hpp"
 
 #include <fcntl.h>
@@ -17,19 +15,23 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <thread>
 
+#include "support/bundled_data.hpp"
 #include "support/fixtures.hpp"
 #include "support/run_cli.hpp"
 #include "terramob/core/error.hpp"
-#include "terramob/products/go_nogo.hpp"
-#include "terramob/products/gradeability.hpp"
+#include "terramob/io/batch_run.hpp"
+#include "terramob/io/batch_writer.hpp"
 #include "terramob/io/points_reader.hpp"
 #include "terramob/io/points_writer.hpp"
 #include "terramob/io/ranges_reader.hpp"
 #include "terramob/io/vehicle_reader.hpp"
 #include "terramob/numerics/vector_math.hpp"
+#include "terramob/products/go_nogo.hpp"
+#include "terramob/products/gradeability.hpp"
 #include "terramob/products/speed_made_good.hpp"
 #include "terramob/vehicle/vehicle_solver.hpp"
 
@@ -103,13 +105,20 @@ std::vector<DesignPoint> WideDesign(const std::string& name, std::uint64_t point
 }
 
 TEST(BatchColumns, TheDocumentedResultColumns) {
-  const std::vector<std::string> expected = {"dp_coeff_20",           "dp_coeff_90",
-                                             "thrust_coeff_90",       "resistance_coeff_90",
-                                             "rut_depth_90_m",        "grade_rule_90_pct",
-                                             "grade_equilibrium_pct", "go_rule",
-                                             "go_equilibrium",        "status",
-                                             "speed_kmh",             "limited_by",
-                                             "dp_coeff_slope_equilibrium", "margin",
+  const std::vector<std::string> expected = {"dp_coeff_20",
+                                             "dp_coeff_90",
+                                             "thrust_coeff_90",
+                                             "resistance_coeff_90",
+                                             "rut_depth_90_m",
+                                             "grade_rule_90_pct",
+                                             "grade_equilibrium_pct",
+                                             "go_rule",
+                                             "go_equilibrium",
+                                             "status",
+                                             "speed_kmh",
+                                             "limited_by",
+                                             "dp_coeff_slope_equilibrium",
+                                             "margin",
                                              "reason"};
   EXPECT_EQ(BatchResultColumns(), expected);
   // gonogo's three columns come last, so readers of the earlier ones keep working.
@@ -156,7 +165,8 @@ TEST(EvaluateBatchPoint, TheGoNoGoColumnsAreThoseOfGonogoAtTheSlipLimit) {
 }
 
 TEST(BatchSpeed, TheSpeedColumnsAreTheUphillSpeedMadeGoodAtThePointsSlope) {
-  const VehicleParams v = ReadVehicleFile(std::string(TERRAMOB_SOURCE_DIR) + "/vehicles/fed_alpha.ini");
+  const VehicleParams v =
+      ReadVehicleFile(std::string(TERRAMOB_SOURCE_DIR) + "/vehicles/fed_alpha.ini");
   const SpeedVehicle speed(v);
   const TerrainParams soil = testing::KrcCgsDry0605();
   const BatchOutcome with = EvaluateBatchPoint(v, {}, soil, 12.0, &speed);
@@ -191,7 +201,7 @@ TEST(EvaluateBatchPoint, EqualsTheProductsComputedOneByOne) {
     const BatchOutcome b = EvaluateBatchPoint(vehicle, {}, terrain, slope_pct);
     const VehicleModel model(vehicle, terrain);
     const VehicleState level90 = SolveGoNoGoLevel(model, 0.9).at_limit;
-    const VehicleState level20 = SolveWithoutHitchLiftOff(model, 0.2, 0.0);
+    const VehicleState level20 = SolveBatchLowSlipLevel(model, level90);
     const GradeabilityResult grade = ComputeGradeability(model, 0.9);
     const GoNoGoResult go = EvaluateGoNoGo(model, slope_pct, 0.9);
     EXPECT_TRUE(b.status.ok()) << ToString(b.status);
@@ -210,6 +220,63 @@ TEST(EvaluateBatchPoint, EqualsTheProductsComputedOneByOne) {
   // The CGS soil climbs 20 % but not 45 % (grade about 40 %).
   EXPECT_TRUE(EvaluateBatchPoint(vehicle, {}, terrain, 20.0).go_rule);
   EXPECT_FALSE(EvaluateBatchPoint(vehicle, {}, terrain, 45.0).go_rule);
+}
+
+// Two converged V3 states at one slip both have |g| <= tol W, and g falls
+// with DP at a slope of at most -0.5 (MODEL.md V3, kMaxBoundingResidualSlope),
+// so their DP differ by at most 4 tol W: the bound on dp_coeff_20 against a
+// cold solve.
+double LowSlipBound(const VehicleModel& model) { return 4.0 * model.options().drawbar_tolerance; }
+
+// MODEL.md V3, "Warm start of batch's 20 % state": the 20 % state started
+// from the 90 % one is the cold equilibrium within the V3 tolerance, with
+// the same status, and it takes less work on every KRC soil (it fails if
+// the start is lost); from a state that is not mobile it is the cold solve.
+TEST(SolveBatchLowSlipLevel, IsTheColdStateWithinTheToleranceForLessWork) {
+  const VehicleParams vehicle = testing::BundledFedAlpha();
+  for (const std::string& id : testing::KrcSoilIds()) {
+    const TerrainParams& terrain = testing::BundledTerrainDb().Find(id);
+    const VehicleModel model(vehicle, terrain);
+    const VehicleState high = SolveGoNoGoLevel(model, kBatchHighSlip).at_limit;
+    ASSERT_EQ(high.status, VehicleStatus::kOk) << terrain.id;
+    const VehicleState cold = SolveWithoutHitchLiftOff(model, kBatchLowSlip, 0.0);
+    const VehicleState warm = SolveBatchLowSlipLevel(model, high);
+    ASSERT_EQ(warm.status, VehicleStatus::kOk) << terrain.id;
+    EXPECT_EQ(warm.slip, kBatchLowSlip);
+    EXPECT_NEAR(warm.DrawbarCoeff(), cold.DrawbarCoeff(), LowSlipBound(model)) << terrain.id;
+    EXPECT_NEAR(warm.rut_depth_m, cold.rut_depth_m, 1e-7) << terrain.id;
+    EXPECT_LT(warm.wheel_evaluations, cold.wheel_evaluations) << terrain.id;
+    VehicleState stuck = high;
+    stuck.status = VehicleStatus::kImmobilisedHub;
+    const VehicleState from_stuck = SolveBatchLowSlipLevel(model, stuck);
+    EXPECT_EQ(from_stuck.drawbar_N, cold.drawbar_N) << terrain.id;
+    EXPECT_EQ(from_stuck.wheel_evaluations, cold.wheel_evaluations) << terrain.id;
+  }
+}
+
+// The same on 512 points of the wide design: every status equal to the cold
+// solve's, DP/W within the bound.
+TEST(SolveBatchLowSlipLevel, AgreesWithTheColdSolveOnTheWideDesign) {
+  const std::vector<DesignPoint> design = WideDesign("wide_low.csv", 512, 5);
+  const VehicleParams vehicle = ReadVehicleFile(kVehicle);
+  int compared = 0;
+  for (const auto& [p, text] : design) {
+    std::optional<VehicleModel> model;
+    try {
+      model.emplace(vehicle, p.terrain);
+    } catch (const InputError&) {
+      continue;  // invalid-terrain: no state at all
+    }
+    const VehicleState high = SolveGoNoGoLevel(*model, kBatchHighSlip).at_limit;
+    const VehicleState cold = SolveWithoutHitchLiftOff(*model, kBatchLowSlip, 0.0);
+    const VehicleState warm = SolveBatchLowSlipLevel(*model, high);
+    ASSERT_EQ(warm.status, cold.status) << text;
+    if (cold.status == VehicleStatus::kOk) {
+      EXPECT_NEAR(warm.DrawbarCoeff(), cold.DrawbarCoeff(), LowSlipBound(*model)) << text;
+      compared += high.status == VehicleStatus::kOk;
+    }
+  }
+  EXPECT_GT(compared, 200);  // most from a mobile 90 % state
 }
 
 // docs/STUDIES.md: the level-ground columns are functions of the terrain
@@ -512,8 +579,8 @@ TEST(BatchStatus, OkOrTheRefusalOrThePartsInOrder) {
 TEST(CliBatch, TerrainIdRowsUseTheDatabaseTerrain) {
   const std::string out = TempPath("cli_terrain_id.csv");
   RemoveOutputs(out);
-  const auto run = RunCli(
-      "batch --vehicle fed_alpha --points tests/data/points_terrain_id.csv --out " + out);
+  const auto run =
+      RunCli("batch --vehicle fed_alpha --points tests/data/points_terrain_id.csv --out " + out);
   ASSERT_EQ(run.exit_code, 0) << run.err;
   std::istringstream rows(ReadWholeFile(out));
   std::string header, db, inline_row, asphalt;

@@ -14,6 +14,10 @@ constexpr double kSlipTol = 1e-9;
 constexpr int kMaxEvaluations = 60;
 // Secant steps tried from a nearby operating point before the full bracket.
 constexpr int kWarmSteps = 3;
+// [-] the first step below zero slip of the braking bracket, doubled to the
+// skid limit (-0.05, -0.15, -0.35, -0.75, -1): the braking slips of the
+// FED-Alpha on the KRC soils 5-30 % downhill are -0.01 to -0.16.
+constexpr double kBrakingStep = 0.05;
 // [-] the slip scale of the driving bracket's variable t = 1 - exp(-i / k).
 // The mobilised shear 1 - exp(-j/K) (T3) with j growing like i x over the
 // contact makes g(i) rise steeply at small slips and level off, like
@@ -26,6 +30,38 @@ constexpr double kSlipScale = 0.15;
 
 double SlipScaleT(double slip) { return -std::expm1(-slip / kSlipScale); }
 double SlipOfScaleT(double t) { return -kSlipScale * std::log1p(-t); }
+
+// Halvings of the braking bracket's last step that look for a mobile
+// state below the root when the step's end is not mobile (the step is at
+// most 0.4, so to 0.4 / 2^8 = 1.6e-3 in slip).
+constexpr int kMobileEdgeHalvings = 8;
+
+// The braking step from b (mobile, g > 0) down to a met a state that is not
+// mobile. Halving [a, b] for a mobile state with g <= 0: found, it is the
+// new a (and *mobile is true again); a mobile state with g > 0 is the new
+// b, one that is not mobile the new a. False (and *mobile false) when none
+// is found: the vehicle stops being mobile before g reaches 0.
+template <typename G>
+bool BracketAboveNotMobile(G& g, bool* mobile, double* a, double* fa, double* b, double* fb) {
+  double not_mobile = *a;
+  for (int k = 0; k < kMobileEdgeHalvings; ++k) {
+    const double mid = 0.5 * (not_mobile + *b);
+    *mobile = true;
+    const double f = g(mid);
+    if (!*mobile) {
+      not_mobile = mid;
+    } else if (f <= 0.0) {
+      *a = mid;
+      *fa = f;
+      return true;
+    } else {
+      *b = mid;
+      *fb = f;
+    }
+  }
+  *mobile = false;
+  return false;
+}
 
 }  // namespace
 
@@ -40,12 +76,16 @@ double RequiredWheelForce(const VehicleModel& model, const VehicleState& state) 
 
 OperatingPoint SolveOperatingPoint(const VehicleModel& model, double slope_rad, double drag_N,
                                    double drag_height_m, double slip_limit, VehicleState* work,
-                                   const OperatingPoint* near, const double* drawbar_at_limit_N) {
+                                   const OperatingPoint* near, const double* drawbar_at_limit_N,
+                                   double tolerance) {
   VehicleState local;
   VehicleState& s = work ? *work : local;
   OperatingPoint op;
   op.drag_N = drag_N;
-  const double tol = kOperatingPointTol * model.vehicle().weight_N;
+  const double tol = tolerance * model.vehicle().weight_N;
+  // The verdicts at the bracket's ends keep the full tolerance whatever the
+  // root's: traction and braking do not move with `tolerance`.
+  const double verdict_tol = std::min(tolerance, kOperatingPointTol) * model.vehicle().weight_N;
   bool mobile = true;
   double force = 0.0;  // F_req of the latest solve
   auto g = [&](double slip) {
@@ -96,8 +136,9 @@ OperatingPoint SolveOperatingPoint(const VehicleModel& model, double slope_rad, 
     if (!mobile) return finish(OperatingPointStatus::kNotMobile);
     if (std::fabs(g1) <= tol) return finish(OperatingPointStatus::kOk);
     if ((g1 > 0.0) != (g0 > 0.0)) {
-      const RootResult root = x0 < x1 ? SolveBrent(g, x0, g0, x1, g1, tol, kSlipTol, kMaxEvaluations)
-                                      : SolveBrent(g, x1, g1, x0, g0, tol, kSlipTol, kMaxEvaluations);
+      const RootResult root = x0 < x1
+                                  ? SolveBrent(g, x0, g0, x1, g1, tol, kSlipTol, kMaxEvaluations)
+                                  : SolveBrent(g, x1, g1, x0, g0, tol, kSlipTol, kMaxEvaluations);
       if (mobile && s.slip != root.x) g(root.x);
       if (mobile && !root.converged) {
         mobile = false;
@@ -119,7 +160,7 @@ OperatingPoint SolveOperatingPoint(const VehicleModel& model, double slope_rad, 
     } else {
       fb = g(b);
       if (!mobile) return finish(OperatingPointStatus::kNotMobile);
-      if (fb < -tol) return finish(OperatingPointStatus::kTraction);
+      if (fb < -verdict_tol) return finish(OperatingPointStatus::kTraction);
     }
   } else {  // less slip: try zero slip before the skid limit
     if (x0 > 0.0) {
@@ -127,14 +168,26 @@ OperatingPoint SolveOperatingPoint(const VehicleModel& model, double slope_rad, 
       fa = g(a);
       if (!mobile) return finish(OperatingPointStatus::kNotMobile);
     }
-    if (fa > 0.0) {
+    // Then down in doubling steps to the skid limit, so that a root near
+    // zero slip is bracketed without the states far below it (the vehicle
+    // can be immobilised at the skid limit where it brakes at -0.2).
+    for (double step = kBrakingStep; fa > 0.0; step *= 2.0) {
       b = a;
       fb = fa;
       if (a <= kSkidSlip) return finish(OperatingPointStatus::kBraking);
-      a = kSkidSlip;
+      a = std::max(kSkidSlip, a - step);
       fa = g(a);
-      if (!mobile) return finish(OperatingPointStatus::kNotMobile);
-      if (fa > tol) return finish(OperatingPointStatus::kBraking);
+      if (!mobile) {  // the root may lie above where the vehicle stops being mobile
+        if (!BracketAboveNotMobile(g, &mobile, &a, &fa, &b, &fb)) {
+          return finish(OperatingPointStatus::kNotMobile);
+        }
+        op.vehicle_status = VehicleStatus::kOk;
+        break;
+      }
+      if (a == kSkidSlip) {  // within the tolerance of 0 there, the root is the skid
+        if (fa > verdict_tol) return finish(OperatingPointStatus::kBraking);
+        break;
+      }
     }
   }
   RootResult root;

@@ -26,9 +26,10 @@ double FirstDrivenRollingRadius(const VehicleParams& v) {
 
 const PowertrainParams& RequirePowertrain(const VehicleParams& v) {
   if (!v.powertrain) {
-    throw InputError("vehicle '" + v.name +
-                     "': no [powertrain] section: expected a [powertrain] section (a force "
-                     "table or an engine curve with gears, vehicles/README.md) for speed-made-good");
+    throw InputError(
+        "vehicle '" + v.name +
+        "': no [powertrain] section: expected a [powertrain] section (a force "
+        "table or an engine curve with gears, vehicles/README.md) for speed-made-good");
   }
   return *v.powertrain;
 }
@@ -73,7 +74,7 @@ double TopGroundSpeed(const PowertrainEnvelope& envelope, const OperatingPoint& 
 void CheckSlope(double slope_pct) {
   if (!(std::fabs(slope_pct) < kMaxGoNoGoSlopePct)) {
     ThrowBadOption("slope_pct", FormatNumber(slope_pct),
-                    "a slope in (-1000, 1000) % (100 tan(alpha), uphill positive)");
+                   "a slope in (-1000, 1000) % (100 tan(alpha), uphill positive)");
   }
 }
 
@@ -181,17 +182,23 @@ SpeedVehicle::SpeedVehicle(const VehicleParams& vehicle)
     : envelope_(RequirePowertrain(vehicle), FirstDrivenRollingRadius(vehicle)),
       drag_area_m2_(vehicle.powertrain->drag_area_m2),
       drag_height_m_(vehicle.powertrain->drag_height_m),
-      top_speed_m_per_s_(vehicle.powertrain->max_speed_m_per_s.value_or(envelope_.top_speed_m_per_s())),
+      top_speed_m_per_s_(
+          vehicle.powertrain->max_speed_m_per_s.value_or(envelope_.top_speed_m_per_s())),
       ride_(vehicle.ride) {}
 
 void Validate(const SpeedOptions& options) {
   if (!(options.slip_limit > 0.0 && options.slip_limit <= 1.0)) {
     ThrowBadOption("SpeedOptions::slip_limit", FormatNumber(options.slip_limit),
-                    "a slip in (0, 1]");
+                   "a slip in (0, 1]");
   }
   if (!(options.cutoff_m_per_s >= 0.0 && std::isfinite(options.cutoff_m_per_s))) {
     ThrowBadOption("SpeedOptions::cutoff_m_per_s", FormatNumber(options.cutoff_m_per_s),
-                    "a finite speed >= 0");
+                   "a finite speed >= 0");
+  }
+  if (!(options.start_tolerance >= kOperatingPointTol &&
+        options.start_tolerance <= kMaxWalkingStartTol)) {
+    ThrowBadOption("SpeedOptions::start_tolerance", FormatNumber(options.start_tolerance),
+                   "a tolerance in [1e-8, 1e-3]");
   }
 }
 
@@ -271,23 +278,51 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
     at_limit.wheel_force_N = RequiredWheelForce(model, *go_nogo_slope);
     return NoGo(SpeedLimit::kTraction, at_limit, 0);
   }
-  const OperatingPoint op0 =
-      SolveOperatingPoint(model, alpha, 0.0, h_a, options.slip_limit, &work, nullptr,
-                          shared ? &go_nogo_slope->drawbar_N : nullptr);
+  // With drag, the point only starts the search (MODEL.md S5): solved to
+  // options.start_tolerance, and refined to kOperatingPointTol (from
+  // there) only where its own root decides the answer.
+  const bool drag = vehicle.drag_area_m2() > 0.0;
+  OperatingPoint op0 = SolveOperatingPoint(model, alpha, 0.0, h_a, options.slip_limit, &work,
+                                           nullptr, shared ? &go_nogo_slope->drawbar_N : nullptr,
+                                           drag ? options.start_tolerance : kOperatingPointTol);
   solves += op0.solves;
+  bool op0_refined = !drag;
+  auto refine_op0 = [&] {
+    if (op0_refined) return;
+    op0_refined = true;
+    const OperatingPoint start = op0;
+    op0 = SolveOperatingPoint(model, alpha, 0.0, h_a, options.slip_limit, &work, &start);
+    solves += op0.solves;
+  };
   if (!op0.ok()) return NoGo(NoGoReason(op0), op0, solves);
-  const double t0 = TopGroundSpeed(envelope, op0);
-  if (t0 == PowertrainEnvelope::kNoSpeed) return NoGo(SpeedLimit::kPowertrain, op0, solves);
-
+  double t0 = TopGroundSpeed(envelope, op0);
   double cap = 0.0;
   SpeedLimit cap_limit = SpeedLimit::kMaxSpeed;
   OtherLimits(vehicle, limits, &cap, &cap_limit);
-  const double cutoff = options.cutoff_m_per_s;
-  const double v_hi = std::min(cap, t0);
-  const SpeedLimit hi_limit = cap <= t0 ? cap_limit : SpeedLimit::kPowertrain;
-  if (vehicle.drag_area_m2() == 0.0 || v_hi == 0.0) {
-    return Moving(vehicle, v_hi, hi_limit, op0, solves, cutoff);
+  // The start serves where the speed it predicts is a smooth crossing of
+  // T and v; the powertrain verdict, a speed within the tolerance of 0, a
+  // zero cap and a jump of T (the traction edge, a gap of the envelope,
+  // where the prediction moves with the start's own error) are answers
+  // from op0's root: at the full tolerance.
+  std::optional<Prediction> first;  // the search's first prediction, from the start
+  if (!op0_refined) {
+    const bool answer = t0 == PowertrainEnvelope::kNoSpeed || t0 <= 2.0 * kSpeedTol || cap == 0.0;
+    if (!answer) first = PredictFixedPoint(vehicle, op0, options.slip_limit, 0.0, cap);
+    if (!first || first->jump) {
+      first.reset();
+      refine_op0();
+      if (!op0.ok()) return NoGo(NoGoReason(op0), op0, solves);
+      t0 = TopGroundSpeed(envelope, op0);
+    }
   }
+  if (t0 == PowertrainEnvelope::kNoSpeed) return NoGo(SpeedLimit::kPowertrain, op0, solves);
+
+  const double cutoff = options.cutoff_m_per_s;
+  // v^ <= T(0) since T does not increase: the top of the search where T(0)
+  // is known to the full tolerance, else the cap.
+  const double v_hi = op0_refined ? std::min(cap, t0) : cap;
+  const SpeedLimit hi_limit = op0_refined && t0 < cap ? SpeedLimit::kPowertrain : cap_limit;
+  if (!drag || v_hi == 0.0) return Moving(vehicle, v_hi, hi_limit, op0, solves, cutoff);
 
   // With drag: the operating point at each trial speed, warm from the last.
   OperatingPoint last = op0;
@@ -326,8 +361,9 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
       if (hi_tried || lo - h_lo < hi) break;
       trial = hi;  // v_hi may be feasible: show it or not
     } else if (predictions < kMaxPredictions) {
-      const std::optional<Prediction> p =
-          PredictFixedPoint(vehicle, base, options.slip_limit, lo, hi);
+      // At k = 0 (lo 0, hi the cap, base the start) the one made above.
+      std::optional<Prediction> p = k == 0 ? first : std::nullopt;
+      if (!p) p = PredictFixedPoint(vehicle, base, options.slip_limit, lo, hi);
       if (p) {
         ++predictions;
         predicted = true;
@@ -373,8 +409,12 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
     }
   }
   // None: the traction reserve at walking speed was within the operating
-  // point's tolerance of 0 (the edge of the traction verdict).
-  if (lo == 0.0) return NoGo(SpeedLimit::kTraction, op0, solves);
+  // point's tolerance of 0 (the edge of the traction verdict); reported
+  // from the walking-speed point at the full tolerance.
+  if (lo == 0.0) {
+    refine_op0();
+    return NoGo(op0.ok() ? SpeedLimit::kTraction : NoGoReason(op0), op0, solves);
+  }
   // What fails just above lo: the speed tried there, or else (ended by
   // T(lo) - lo) the envelope.
   const SpeedLimit found =
@@ -475,8 +515,7 @@ GoSlopeInterval ComputeGoSlopeInterval(const VehicleModel& model, const SpeedVeh
                                        const UnitSpeedLimits& limits, const SpeedOptions& options,
                                        double max_slope_pct, double tol_pct) {
   if (!(max_slope_pct > 0.0 && max_slope_pct < kMaxGoNoGoSlopePct)) {
-    ThrowBadOption("max_slope_pct", FormatNumber(max_slope_pct),
-                    "a slope in (0, 1000) %");
+    ThrowBadOption("max_slope_pct", FormatNumber(max_slope_pct), "a slope in (0, 1000) %");
   }
   if (!(tol_pct > 0.0 && std::isfinite(tol_pct))) {
     ThrowBadOption("tol_pct", FormatNumber(tol_pct), "a finite tolerance > 0");

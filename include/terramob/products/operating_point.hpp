@@ -15,8 +15,11 @@
 ///     kOperatingPointTol W; on a bracket of positive slips in the variable
 ///     t = 1 - exp(-i / 0.15), in which g is nearly linear (fewer solves,
 ///     the same root). i* < 0 means the wheels brake (F_req < 0).
-/// A state that is not mobile at a slip the search needs (immobilised, axle
-/// lift-off, not converged) ends the search with that status.
+/// Below zero slip the bracket steps down (-0.05, -0.15, -0.35, -0.75, -1)
+/// and halves a step that ends where the vehicle is not mobile toward the
+/// last mobile state (docs/MODEL.md S5, "Downhill"). A state that is not
+/// mobile at a slip the search needs (immobilised, axle lift-off, not
+/// converged) ends the search with that status.
 /// Thread-safe (the model is const); `work` carries the wheel states of the
 /// last solve, which warm-start the next one (a value per thread).
 
@@ -43,16 +46,16 @@ enum class OperatingPointStatus {
 struct OperatingPoint {
   OperatingPointStatus status = OperatingPointStatus::kOk;
   VehicleStatus vehicle_status = VehicleStatus::kOk;  ///< of the state that ended the search
-  double slip = 0.0;           ///< [-] i*
-  double wheel_force_N = 0.0;  ///< [N] F_req (negative: braking)
-  double drag_N = 0.0;         ///< [N] F_a balanced
+  double slip = 0.0;                                  ///< [-] i*
+  double wheel_force_N = 0.0;                         ///< [N] F_req (negative: braking)
+  double drag_N = 0.0;                                ///< [N] F_a balanced
   /// [N] dg/di near i* (the secant of the last two solves), for warm starts;
   /// 0 when unknown.
   double dg_dslip = 0.0;
   /// [N] dF_req/di over the same secant (0 when dg_dslip is unknown): with
   /// dg_dslip, how F_req follows the drag, dF_req/dF_a = dforce_dslip / dg_dslip.
   double dforce_dslip = 0.0;
-  int solves = 0;              ///< SolveWithPathForce calls made
+  int solves = 0;  ///< SolveWithPathForce calls made
 
   bool ok() const { return status == OperatingPointStatus::kOk; }
 };
@@ -69,12 +72,18 @@ struct OperatingPoint {
 /// bracket instead of a solve there (the DP of the V3 state at the limit on
 /// this slope, which has that sign at zero drag: docs/MODEL.md S3; a
 /// negative value means traction-limited). None of these changes the
-/// answer beyond the tolerance.
+/// answer beyond the tolerance. `tolerance` [-] is the one on g / W
+/// (kOperatingPointTol unless the caller needs the point only as a start,
+/// speed_made_good.cpp); the traction and braking verdicts compare the
+/// bracket's ends with kOperatingPointTol whatever it is (a first trial
+/// within `tolerance` of the root ends the search before them, which can
+/// only hide a verdict where g is within `tolerance` of 0 at that slip).
 OperatingPoint SolveOperatingPoint(const VehicleModel& model, double slope_rad, double drag_N,
                                    double drag_height_m, double slip_limit,
                                    VehicleState* work = nullptr,
                                    const OperatingPoint* near = nullptr,
-                                   const double* drawbar_at_limit_N = nullptr);
+                                   const double* drawbar_at_limit_N = nullptr,
+                                   double tolerance = kOperatingPointTol);
 
 /// F_req = sum_k n_k T_k / r_e,k [N] of a state.
 double RequiredWheelForce(const VehicleModel& model, const VehicleState& state);

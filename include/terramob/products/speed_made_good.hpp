@@ -33,10 +33,14 @@
 /// walking speed), or the state's status (immobilised-hub,
 /// immobilised-belly, axle-lift-off, not-converged).
 ///
+/// With drag the walking-speed point only starts the search, solved to
+/// SpeedOptions::start_tolerance and refined where its root is the answer
+/// (docs/MODEL.md S5, "The walking-speed point as a start").
+///
 /// Cost: one operating point without drag (typically 4-7 one-pass vehicle
 /// solves, one fewer with the Go/NoGo state shared, none for a traction
-/// NoGo then) plus, with drag, 1-3 more warm-started ones (2-3 solves
-/// each). Thread-safe: every
+/// NoGo then; with drag, 3-5 to the start tolerance) plus, with drag, 1-3
+/// more warm-started ones (2-3 solves each). Thread-safe: every
 /// function takes const models and keeps its state on the stack; a few
 /// allocations per call (the vehicle states).
 
@@ -89,7 +93,8 @@ class SpeedVehicle {
   double top_speed_m_per_s() const { return top_speed_m_per_s_; }
   const std::optional<RideParams>& ride() const { return ride_; }
   /// The limits of a unit with optional roughness rms_m [m] and speed limit [m/s].
-  UnitSpeedLimits Limits(std::optional<double> rms_m, std::optional<double> speed_limit_m_per_s) const {
+  UnitSpeedLimits Limits(std::optional<double> rms_m,
+                         std::optional<double> speed_limit_m_per_s) const {
     return MakeUnitSpeedLimits(ride_, rms_m, speed_limit_m_per_s);
   }
 
@@ -101,14 +106,25 @@ class SpeedVehicle {
   std::optional<RideParams> ride_;
 };
 
+/// [-] default tolerance on g / W of the walking-speed operating point when
+/// drag acts, where that point only starts the search (docs/MODEL.md S5,
+/// "The walking-speed point as a start"; measured: docs/PERFORMANCE.md).
+inline constexpr double kWalkingStartTol = 1e-5;
+/// [-] the largest start tolerance accepted.
+inline constexpr double kMaxWalkingStartTol = 1e-3;
+
 struct SpeedOptions {
   double slip_limit = kGoNoGoSlip;  ///< [-] slip limit of the operating point, (0, 1]
   /// [m/s] go_speed cut-off (S6): GO when v_smg >= cutoff (and > 0), >= 0.
   double cutoff_m_per_s = 0.0;
+  /// [-] tolerance on g / W of the walking-speed point with drag, in
+  /// [kOperatingPointTol, kMaxWalkingStartTol]; the answer stays within
+  /// kSpeedTol of v^ whatever it is (only the work changes).
+  double start_tolerance = kWalkingStartTol;
 };
 
-/// Throws InputError naming the field unless slip_limit is in (0, 1] and
-/// cutoff_m_per_s >= 0 (finite).
+/// Throws InputError naming the field unless slip_limit is in (0, 1],
+/// cutoff_m_per_s >= 0 (finite) and start_tolerance in its range.
 void Validate(const SpeedOptions& options);
 
 struct SpeedResult {
@@ -198,11 +214,11 @@ void EvaluateSpeedBatch(const SpeedCase* cases, std::size_t count, const SpeedVe
 /// The GO interval of slopes of a unit in one direction of travel (for
 /// maps): GO (S6 with the cut-off) for slope_pct in [-down_pct, up_pct].
 struct GoSlopeInterval {
-  bool empty = true;     ///< NoGo already on level ground
-  double up_pct = 0.0;   ///< [%] steepest GO uphill slope (to the tolerance, GO there)
-  double down_pct = 0.0; ///< [%] steepest GO downhill slope, as a positive number
-  SpeedLimit up_reason = SpeedLimit::kTraction;    ///< why one step steeper uphill is NoGo
-  SpeedLimit down_reason = SpeedLimit::kBraking;   ///< why one step steeper downhill is NoGo
+  bool empty = true;      ///< NoGo already on level ground
+  double up_pct = 0.0;    ///< [%] steepest GO uphill slope (to the tolerance, GO there)
+  double down_pct = 0.0;  ///< [%] steepest GO downhill slope, as a positive number
+  SpeedLimit up_reason = SpeedLimit::kTraction;   ///< why one step steeper uphill is NoGo
+  SpeedLimit down_reason = SpeedLimit::kBraking;  ///< why one step steeper downhill is NoGo
   int solves = 0;
 };
 

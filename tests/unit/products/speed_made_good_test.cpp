@@ -27,10 +27,7 @@ const std::string kSource = TERRAMOB_SOURCE_DIR;
 VehicleParams FedAlpha() { return ReadVehicleFile(kSource + "/vehicles/fed_alpha.ini"); }
 const TerrainDatabase& Db() { return testing::BundledTerrainDb(); }
 
-const std::vector<std::string> kKrcSoils = {
-    "krc_fgs_dry_2018_06_05", "krc_fgs_wet_2018_06_05", "krc_cgs_dry_2018_06_05",
-    "krc_2ns_sand_2018_06_01", "krc_fgs_dry_2018_06_29", "krc_fgs_wet_2018_06_29",
-    "krc_cgs_dry_2018_06_29"};
+const std::vector<std::string>& kKrcSoils = testing::KrcSoilIds();
 
 // Relative tolerance of speeds from the operating point (g to 1e-6 W).
 constexpr double kSpeedRelTol = 1e-6;
@@ -111,7 +108,8 @@ TEST(SpeedMadeGood, LimitedByMaxSpeedOrPowertrainOnAsphaltAndByTractionNearTheGr
   const SpeedVehicle sv(v);
   const VehicleModel model(v, Db().Find("krc_asphalt"));
   const SpeedResult flat = ComputeSpeedMadeGood(model, sv, 0.0);
-  EXPECT_TRUE(flat.limited_by == SpeedLimit::kMaxSpeed || flat.limited_by == SpeedLimit::kPowertrain);
+  EXPECT_TRUE(flat.limited_by == SpeedLimit::kMaxSpeed ||
+              flat.limited_by == SpeedLimit::kPowertrain);
   EXPECT_EQ(ComputeSpeedMadeGood(model, sv, 10.0).limited_by, SpeedLimit::kPowertrain);
   // Near the gradeability on a KRC soil the traction reserve at the slip
   // limit is the drag of a slow speed: traction binds.
@@ -173,11 +171,13 @@ TEST(SpeedMadeGood, RideAndUnitLimitsBindWhenLower) {
   const SpeedResult ride = ComputeSpeedMadeGood(model, sv, 5.0, UnitSpeedLimits{lower, 1e9});
   EXPECT_EQ(ride.speed_m_per_s, lower);
   EXPECT_EQ(ride.limited_by, SpeedLimit::kRide);
-  const SpeedResult unit = ComputeSpeedMadeGood(model, sv, 5.0, UnitSpeedLimits{lower, 0.8 * lower});
+  const SpeedResult unit =
+      ComputeSpeedMadeGood(model, sv, 5.0, UnitSpeedLimits{lower, 0.8 * lower});
   EXPECT_EQ(unit.speed_m_per_s, 0.8 * lower);
   EXPECT_EQ(unit.limited_by, SpeedLimit::kUnitLimit);
   // A limit above the free speed does not bind.
-  const SpeedResult high = ComputeSpeedMadeGood(model, sv, 5.0, UnitSpeedLimits{2 * free.speed_m_per_s, 1e9});
+  const SpeedResult high =
+      ComputeSpeedMadeGood(model, sv, 5.0, UnitSpeedLimits{2 * free.speed_m_per_s, 1e9});
   EXPECT_NEAR(high.speed_m_per_s, free.speed_m_per_s, kSpeedRelTol * free.speed_m_per_s);
   EXPECT_EQ(high.limited_by, free.limited_by);
 }
@@ -200,7 +200,8 @@ TEST(SpeedMadeGood, BothWaysIsTheHarmonicMeanBetweenUpAndDown) {
       }
       EXPECT_LE(std::min(a, b), both.speed_m_per_s * (1 + 1e-12)) << soil << s;
       EXPECT_LE(both.speed_m_per_s, std::max(a, b) * (1 + 1e-12)) << soil << s;
-      EXPECT_EQ(both.limited_by, (up.nogo || (!down.nogo && a <= b)) ? up.limited_by : down.limited_by);
+      EXPECT_EQ(both.limited_by,
+                (up.nogo || (!down.nogo && a <= b)) ? up.limited_by : down.limited_by);
     }
   }
 }
@@ -213,9 +214,9 @@ TEST(SpeedMadeGood, WithDragTheSpeedIsTheFixedPointOfTheEnvelope) {
   const VehicleModel model(v, Db().Find("krc_fgs_dry_2018_06_29"));
   const SpeedResult r = ComputeSpeedMadeGood(model, sv, 15.0);
   ASSERT_EQ(r.limited_by, SpeedLimit::kPowertrain);
-  const OperatingPoint op = SolveOperatingPoint(model, Alpha(15.0),
-                                                AerodynamicDrag_N(2.28, r.speed_m_per_s),
-                                                v.powertrain->drag_height_m, kGoNoGoSlip);
+  const OperatingPoint op =
+      SolveOperatingPoint(model, Alpha(15.0), AerodynamicDrag_N(2.28, r.speed_m_per_s),
+                          v.powertrain->drag_height_m, kGoNoGoSlip);
   ASSERT_TRUE(op.ok());
   EXPECT_NEAR(op.slip, r.slip, 1e-6);
   const double vt = r.speed_m_per_s / (1.0 - op.slip);
@@ -223,14 +224,15 @@ TEST(SpeedMadeGood, WithDragTheSpeedIsTheFixedPointOfTheEnvelope) {
   EXPECT_GE(sv.envelope().Force(vt), op.wheel_force_N - 2 * kOperatingPointTol * v.weight_N);
   // A little faster is not feasible.
   const double faster = r.speed_m_per_s + 10 * kSpeedTol;
-  const OperatingPoint op2 = SolveOperatingPoint(model, Alpha(15.0), AerodynamicDrag_N(2.28, faster),
-                                                 v.powertrain->drag_height_m, kGoNoGoSlip);
+  const OperatingPoint op2 =
+      SolveOperatingPoint(model, Alpha(15.0), AerodynamicDrag_N(2.28, faster),
+                          v.powertrain->drag_height_m, kGoNoGoSlip);
   EXPECT_LT(sv.envelope().Force(faster / (1.0 - op2.slip)), op2.wheel_force_N);
   // Without drag the same unit is faster.
   VehicleParams no_drag = v;
   no_drag.powertrain->drag_area_m2 = 0.0;
-  const SpeedResult still = ComputeSpeedMadeGood(VehicleModel(no_drag, Db().Find("krc_fgs_dry_2018_06_29")),
-                                                 SpeedVehicle(no_drag), 15.0);
+  const SpeedResult still = ComputeSpeedMadeGood(
+      VehicleModel(no_drag, Db().Find("krc_fgs_dry_2018_06_29")), SpeedVehicle(no_drag), 15.0);
   EXPECT_GT(still.speed_m_per_s, r.speed_m_per_s);
 }
 
@@ -254,22 +256,28 @@ TEST(SpeedMadeGood, TheSpeedIsFeasibleAndTwoTolerancesFasterIsNotOnEveryKrcSoil)
   // operating point's own rounding is allowed in the comparisons).
   const VehicleParams v = FedAlpha();
   const SpeedVehicle sv(v);
+  // The walking-speed start at the default tolerance and at the loosest
+  // accepted (MODEL.md S5, "The walking-speed point as a start").
+  SpeedOptions loosest;
+  loosest.start_tolerance = kMaxWalkingStartTol;
   int powertrain = 0, traction = 0;
   for (const std::string& soil : kKrcSoils) {
     const VehicleModel model(v, Db().Find(soil));
     for (double s = -30.0; s <= 60.0; s += 7.5) {
-      const SpeedResult r = ComputeSpeedMadeGood(model, sv, s);
-      if (r.nogo || r.limited_by == SpeedLimit::kMaxSpeed) continue;
-      powertrain += r.limited_by == SpeedLimit::kPowertrain;
-      traction += r.limited_by == SpeedLimit::kTraction;
-      const double slack = 1e-6 * r.speed_m_per_s;
-      EXPECT_LE(r.speed_m_per_s, TopGroundSpeedAt(model, sv, s, r.speed_m_per_s) + slack)
-          << soil << " " << s;
-      const double faster = r.speed_m_per_s + 2.0 * kSpeedTol;
-      EXPECT_GT(faster, TopGroundSpeedAt(model, sv, s, faster) + slack) << soil << " " << s;
+      for (const SpeedOptions& options : {SpeedOptions{}, loosest}) {
+        const SpeedResult r = ComputeSpeedMadeGood(model, sv, s, {}, options);
+        if (r.nogo || r.limited_by == SpeedLimit::kMaxSpeed) continue;
+        powertrain += r.limited_by == SpeedLimit::kPowertrain;
+        traction += r.limited_by == SpeedLimit::kTraction;
+        const double slack = 1e-6 * r.speed_m_per_s;
+        EXPECT_LE(r.speed_m_per_s, TopGroundSpeedAt(model, sv, s, r.speed_m_per_s) + slack)
+            << soil << " " << s;
+        const double faster = r.speed_m_per_s + 2.0 * kSpeedTol;
+        EXPECT_GT(faster, TopGroundSpeedAt(model, sv, s, faster) + slack) << soil << " " << s;
+      }
     }
   }
-  EXPECT_GT(powertrain, 20);
+  EXPECT_GT(powertrain, 40);
   // Traction-limited units lie within about 0.01 % of the gradeability:
   // the steepest GO slope of a soil has one.
   const VehicleModel model(v, Db().Find("krc_fgs_wet_2018_06_05"));
@@ -334,6 +342,207 @@ TEST(SpeedMadeGood, SharingTheGoNoGoStateGivesTheSameSpeedWithFewerSolves) {
   EXPECT_LT(solves_shared, 0.95 * solves_alone);
 }
 
+// MODEL.md S5, "The walking-speed point as a start": with drag the
+// walking-speed point is solved to SpeedOptions::start_tolerance. Against
+// the full tolerance: the same verdicts and limits, speeds within kSpeedTol,
+// fewer solves in all (this fails if the start is solved to the full
+// tolerance again).
+TEST(SpeedMadeGood, TheWalkingSpeedStartTakesFewerSolvesForTheSameSpeeds) {
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  SpeedOptions full;
+  full.start_tolerance = kOperatingPointTol;
+  int solves_full = 0, solves_start = 0, moving = 0;
+  for (const std::string& soil : kKrcSoils) {
+    const VehicleModel model(v, Db().Find(soil));
+    for (double s = -20.0; s <= 60.0; s += 10.0) {
+      const SpeedResult a = ComputeSpeedMadeGood(model, sv, s, {}, full);
+      const SpeedResult b = ComputeSpeedMadeGood(model, sv, s);
+      EXPECT_EQ(b.nogo, a.nogo) << soil << " " << s;
+      EXPECT_EQ(b.limited_by, a.limited_by) << soil << " " << s;
+      EXPECT_NEAR(b.speed_m_per_s, a.speed_m_per_s, kSpeedTol) << soil << " " << s;
+      solves_full += a.solves;
+      solves_start += b.solves;
+      moving += !a.nogo;
+    }
+  }
+  EXPECT_GT(moving, 30);
+  EXPECT_LT(solves_start, 0.95 * solves_full);
+}
+
+// SolveOperatingPoint's tolerance: the point found meets it (the pull left
+// over at its slip, solved again, is within tolerance W) in fewer solves
+// than the full tolerance takes, with the same status.
+TEST(OperatingPoint, ALooserToleranceIsMetWithFewerSolves) {
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  int solves_full = 0, solves_loose = 0;
+  for (const std::string& soil : kKrcSoils) {
+    const VehicleModel model(v, Db().Find(soil));
+    for (double s : {0.0, 10.0, 20.0}) {
+      const OperatingPoint full =
+          SolveOperatingPoint(model, Alpha(s), 0.0, sv.drag_height_m(), kGoNoGoSlip);
+      const OperatingPoint loose =
+          SolveOperatingPoint(model, Alpha(s), 0.0, sv.drag_height_m(), kGoNoGoSlip, nullptr,
+                              nullptr, nullptr, kWalkingStartTol);
+      ASSERT_EQ(loose.status, full.status) << soil << " " << s;
+      if (!full.ok()) continue;
+      // Solved again from another start: the pull left over moves only by
+      // g's own round-off (about 1e-3 N), far inside 1e-5 W.
+      VehicleState state;
+      model.SolveWithPathForce(loose.slip, Alpha(s), 0.0, sv.drag_height_m(), &state);
+      EXPECT_LE(std::fabs(state.drawbar_N), kWalkingStartTol * v.weight_N) << soil << " " << s;
+      solves_full += full.solves;
+      solves_loose += loose.solves;
+    }
+  }
+  EXPECT_LT(solves_loose, solves_full);
+}
+
+// A soil of the wide design (tests/data/ranges_wide.csv) from a points row
+// in file units: kN/m^(n+1), kN/m^(n+2), kN/m^3, kN/m^4, kPa, deg, cm.
+TerrainParams WideDesignSoil(const char* id, double n, double kc, double kphi, double k0, double Au,
+                             double c_kPa, double phi_deg, double K_cm) {
+  TerrainParams t;
+  t.id = id;
+  t.n = n;
+  t.kc = kc * 1e3;
+  t.kphi = kphi * 1e3;
+  t.k0 = k0 * 1e3;
+  t.Au = Au * 1e3;
+  t.cohesion_Pa = c_kPa * 1e3;
+  t.friction_angle_rad = phi_deg * std::acos(-1.0) / 180.0;
+  t.shear_modulus_K_m = K_cm * 1e-2;
+  return t;
+}
+
+// The traction verdict does not move with the tolerance: just beyond the
+// slope where the walking-speed point runs out of traction on CGS dry, with
+// g(limit) between -1e-3 W and -1e-8 W, a point solved to 1e-3 W is still
+// traction-limited.
+TEST(OperatingPoint, TheTractionVerdictKeepsTheFullTolerance) {
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  const VehicleModel model(v, Db().Find("krc_cgs_dry_2018_06_05"));
+  const double h_a = sv.drag_height_m();
+  auto traction = [&](double slope_pct, double tolerance) {
+    return SolveOperatingPoint(model, Alpha(slope_pct), 0.0, h_a, kGoNoGoSlip, nullptr, nullptr,
+                               nullptr, tolerance)
+               .status == OperatingPointStatus::kTraction;
+  };
+  double ok = 20.0, limited = 60.0;
+  ASSERT_FALSE(traction(ok, kOperatingPointTol));
+  ASSERT_TRUE(traction(limited, kOperatingPointTol));
+  while (limited - ok > 1e-9) {
+    const double mid = 0.5 * (ok + limited);
+    (traction(mid, kOperatingPointTol) ? limited : ok) = mid;
+  }
+  VehicleState at_limit;
+  model.SolveWithPathForce(kGoNoGoSlip, Alpha(limited), 0.0, h_a, &at_limit);
+  ASSERT_LT(at_limit.drawbar_N, -kOperatingPointTol * v.weight_N);
+  ASSERT_GT(at_limit.drawbar_N, -kMaxWalkingStartTol * v.weight_N);
+  EXPECT_TRUE(traction(limited, kMaxWalkingStartTol));
+  EXPECT_FALSE(traction(ok, kMaxWalkingStartTol));
+}
+
+// The braking side of the bracket steps down from zero slip (-0.05, -0.15,
+// ... to the skid limit) instead of jumping to the skid limit: on this
+// terrain (point 598 of the 20,000-point wide Sobol design of
+// scripts/compare-outputs.sh, 25 % uphill, where the zero-slip thrust
+// exceeds the grade) the vehicle is immobilised at the skid limit but
+// drives itself at a slightly negative slip, and Go/NoGo says GO; jumping
+// to the skid made the walking-speed point, and so the speed, NoGo
+// immobilised (858 points of that design, with the halving below).
+TEST(OperatingPoint, TheBrakingBracketStepsDownFromZeroSlip) {
+  const TerrainParams t = WideDesignSoil("wide_598", 0.9033285875980575, 16.65055816924357,
+                                         260.9372489205785, 76567.30401084574, 227226.8550797006,
+                                         1.041375173990668, 39.58361037435449, 0.5876142266165924);
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  const VehicleModel model(v, t);
+  const double slope_pct = 25.138862232864014;
+  const double alpha = Alpha(slope_pct), h_a = sv.drag_height_m();
+  VehicleState skid;
+  model.SolveWithPathForce(kSkidSlip, alpha, 0.0, h_a, &skid);
+  ASSERT_NE(skid.status, VehicleStatus::kOk);  // what the jump to the skid limit met
+  VehicleState at;                             // the state of the last solve: the root's
+  const OperatingPoint op = SolveOperatingPoint(model, alpha, 0.0, h_a, kGoNoGoSlip, &at);
+  ASSERT_TRUE(op.ok());
+  EXPECT_LT(op.slip, 0.0);
+  EXPECT_GT(op.slip, -0.15);
+  EXPECT_EQ(at.slip, op.slip);
+  EXPECT_LE(std::fabs(at.drawbar_N), kOperatingPointTol * v.weight_N);
+  const GoNoGoResult go = EvaluateGoNoGo(model, slope_pct, kGoNoGoSlip);
+  EXPECT_TRUE(go.go_equilibrium);
+  const SpeedResult r = ComputeSpeedMadeGood(model, sv, slope_pct);
+  EXPECT_FALSE(r.nogo);
+  EXPECT_EQ(r.limited_by, SpeedLimit::kPowertrain);
+}
+
+// When a braking step lands where the vehicle is not mobile, the step is
+// halved toward the last mobile state for a mobile one with g <= 0. On this
+// terrain (point 296 of the same design, 6.2 % downhill) the state at
+// -0.15 is immobilised but the root, near -0.11, is mobile; Go/NoGo says GO.
+TEST(OperatingPoint, TheBrakingBracketHalvesTowardAMobileStateBelowTheRoot) {
+  const TerrainParams t = WideDesignSoil("wide_296", 1.0902403562047955, 26.602738603137144,
+                                         249.67189588236755, 8734.991868174857, 109339.60531036022,
+                                         1.18341462179816, 29.1823637613976, 0.3783022347944699);
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  const VehicleModel model(v, t);
+  const double slope_pct = -6.235412152419769;
+  const double alpha = Alpha(slope_pct), h_a = sv.drag_height_m();
+  VehicleState second_step;
+  model.SolveWithPathForce(-0.15, alpha, 0.0, h_a, &second_step);
+  ASSERT_NE(second_step.status, VehicleStatus::kOk);
+  VehicleState at;  // the state of the last solve: the root's
+  const OperatingPoint op = SolveOperatingPoint(model, alpha, 0.0, h_a, kGoNoGoSlip, &at);
+  ASSERT_TRUE(op.ok());
+  EXPECT_EQ(op.vehicle_status, VehicleStatus::kOk);
+  EXPECT_LT(op.slip, -0.05);
+  EXPECT_GT(op.slip, -0.15);
+  EXPECT_EQ(at.status, VehicleStatus::kOk);
+  EXPECT_LE(std::fabs(at.drawbar_N), kOperatingPointTol * v.weight_N);
+  EXPECT_TRUE(EvaluateGoNoGo(model, slope_pct, kGoNoGoSlip).go_equilibrium);
+  EXPECT_FALSE(ComputeSpeedMadeGood(model, sv, slope_pct).nogo);
+}
+
+// A warm operating point whose secant steps find no bracket (here: no
+// dg/di from the nearby point; in a search, g's own round-off near the
+// root, about 1e-3 N, can stall them) brackets its root by the same steps
+// down from its start. On this terrain (point 344 of the 20,000-point wide
+// Sobol design of scripts/compare-outputs.sh, 23 % downhill at 86 km/h) the
+// vehicle is immobilised at the skid slip, so a bracket jumping there made
+// the point not mobile although its root lies at slip -0.1986 (a trial of
+// the speed search near 86 km/h met it).
+TEST(OperatingPoint, AStalledWarmStartBracketsTheRootBelowItsStart) {
+  const TerrainParams t = WideDesignSoil("wide_344", 0.9537208100423245, 71.24424262314157,
+                                         177.39576735097043, 230557.67395625036, 621775.4775356005,
+                                         6.396920214029037, 36.40540997221598, 0.9808605263964836);
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  const VehicleModel model(v, t);
+  const double alpha = Alpha(-23.138867647726165);
+  const double h_a = sv.drag_height_m();
+  const double drag = AerodynamicDrag_N(sv.drag_area_m2(), 23.9266);
+  VehicleState skid;
+  model.SolveWithPathForce(kSkidSlip, alpha, drag, h_a, &skid);
+  ASSERT_NE(skid.status, VehicleStatus::kOk);  // what made the far bracket fail
+  const OperatingPoint cold = SolveOperatingPoint(model, alpha, drag, h_a, kGoNoGoSlip);
+  ASSERT_TRUE(cold.ok());
+  EXPECT_NEAR(cold.slip, -0.19862, 1e-5);
+  for (const double change_N : {-0.004, 0.004, -1.0, 1.0}) {
+    OperatingPoint near = cold;
+    near.dg_dslip = 0.0;  // no secant step
+    VehicleState at;      // the state of the last solve: the root's
+    const OperatingPoint warm =
+        SolveOperatingPoint(model, alpha, drag + change_N, h_a, kGoNoGoSlip, &at, &near);
+    ASSERT_TRUE(warm.ok()) << change_N;
+    EXPECT_EQ(at.slip, warm.slip);
+    EXPECT_LE(std::fabs(at.drawbar_N), kOperatingPointTol * v.weight_N) << change_N;
+  }
+}
+
 TEST(SpeedMadeGood, PowertrainTooWeakIsNoGoPowertrain) {
   VehicleParams v = FedAlpha();
   PowertrainParams weak;
@@ -360,6 +569,12 @@ TEST(SpeedMadeGood, CutoffDecidesGoAndBadOptionsThrow) {
   EXPECT_FALSE(ComputeSpeedMadeGood(model, sv, 10.0, {}, options).go);
   options.cutoff_m_per_s = r.speed_m_per_s * 0.99;
   EXPECT_TRUE(ComputeSpeedMadeGood(model, sv, 10.0, {}, options).go);
+  for (const double bad : {0.5 * kOperatingPointTol, 2.0 * kMaxWalkingStartTol}) {
+    SpeedOptions start = options;
+    start.start_tolerance = bad;
+    EXPECT_THAT([&] { ComputeSpeedMadeGood(model, sv, 10.0, {}, start); },
+                ::testing::ThrowsMessage<InputError>(HasSubstr("SpeedOptions::start_tolerance")));
+  }
   options.slip_limit = 1.5;
   EXPECT_THAT([&] { ComputeSpeedMadeGood(model, sv, 10.0, {}, options); },
               ::testing::ThrowsMessage<InputError>(HasSubstr("SpeedOptions::slip_limit")));

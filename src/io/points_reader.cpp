@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "core/number_format.hpp"
@@ -110,6 +111,10 @@ Point ParsePointRow(const PointsLayout& layout, const std::string& text, const s
     point.terrain = FindRowTerrain(*database, terrain_id, file, line);
     return point;
   }
+  // The first field outside its column's range (T8), checked on the number
+  // Set parsed and reported after every field is set, as
+  // CheckRowTerrainRanges reports it.
+  std::optional<std::size_t> outside;
   for (std::size_t k = 0; k < columns.size(); ++k) {
     if (k == layout.point_id_index() || k == layout.slope_index() ||
         static_cast<long>(k) == terrain_id_index || layout.is_unit_coordinate(k)) {
@@ -117,11 +122,16 @@ Point ParsePointRow(const PointsLayout& layout, const std::string& text, const s
     }
     // An empty field leaves the column unset (a hard surface has no n).
     if (point.fields[k].empty()) continue;
-    layout.terrain_columns()[k].Set(&point.terrain, point.fields[k], file, line);
+    const TerrainColumnRef& ref = layout.terrain_columns()[k];
+    const std::optional<double> value = ref.Set(&point.terrain, point.fields[k], file, line);
+    if (!outside && value && ref.range() && !ref.range()->Contains(*value)) outside = k;
   }
   if (point.terrain.id.empty()) point.terrain.id = point.id;
   try {
-    CheckRowTerrainRanges(point.terrain, columns, point.fields, layout.terrain_columns());
+    if (outside) {
+      ThrowOutsideTerrainRange(point.terrain, columns[*outside], point.fields[*outside],
+                               *layout.terrain_columns()[*outside].range());
+    }
     Validate(point.terrain);
   } catch (const InputError& e) {
     throw InputError(FileLinePrefix(file, line) + e.what());

@@ -1,11 +1,13 @@
 #pragma once
 /// The physical ranges of a row's terrain values (MODEL.md T8), checked
-/// where the text is known: the readers of terrain database files, units
-/// files (and map legends) and points files call this after setting a row's
-/// fields and before Validate, so that a value out of range is named as the
-/// file writes it ('5e3', '1E308', '0.0020'), not as Validate formats the
-/// number it holds. Validate checks the same ranges on values set otherwise
-/// (Python, DOE), where no text exists.
+/// where the text is known: the readers of terrain database files and units
+/// files (and map legends) call CheckRowTerrainRanges after setting a row's
+/// fields and before Validate, and the points reader checks the numbers
+/// TerrainColumnRef::Set returns and reports with ThrowOutsideTerrainRange,
+/// so that a value out of range is named as the file writes it ('5e3',
+/// '1E308', '0.0020'), not as Validate formats the number it holds.
+/// Validate checks the same ranges on values set otherwise (Python, DOE),
+/// where no text exists.
 
 #include <string>
 #include <vector>
@@ -27,11 +29,11 @@ namespace terramob {
 void CheckRowTerrainRanges(const TerrainParams& terrain, const std::vector<std::string>& columns,
                            const std::vector<std::string>& fields);
 
-/// The same with the header's columns looked up once (`refs[k]` the
-/// TerrainColumnRef of columns[k]), so that a reader looks the names up
-/// once per file rather than once per row.
-void CheckRowTerrainRanges(const TerrainParams& terrain, const std::vector<std::string>& columns,
-                           const std::vector<std::string>& fields,
-                           const std::vector<TerrainColumnRef>& refs);
+/// The InputError CheckRowTerrainRanges throws for `field` of `column`
+/// outside `range`, for a reader that checked the number itself (the value
+/// TerrainColumnRef::Set returns).
+[[noreturn]] void ThrowOutsideTerrainRange(const TerrainParams& terrain, const std::string& column,
+                                           const std::string& field,
+                                           const TerrainColumnRange& range);
 
 }  // namespace terramob

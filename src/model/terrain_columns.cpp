@@ -294,8 +294,8 @@ TerrainColumnRef::TerrainColumnRef(const std::string& column)
 
 // SetTerrainField; the readers check the ranges on the text as written
 // (io/row_terrain_ranges), Validate on the values.
-void TerrainColumnRef::Set(TerrainParams* terrain, const std::string& text, const std::string& file,
-                           long line) const {
+std::optional<double> TerrainColumnRef::Set(TerrainParams* terrain, const std::string& text,
+                                            const std::string& file, long line) const {
   std::string scratch;
   const std::string& value = TrimBlanks(text, &scratch);
   if (text_index_ >= 0) {
@@ -303,11 +303,11 @@ void TerrainColumnRef::Set(TerrainParams* terrain, const std::string& text, cons
       ThrowInputError({file, line}, given_, text, "a non-empty terrain id");
     }
     terrain->*TextTable()[static_cast<std::size_t>(text_index_)].member = value;
-    return;
+    return std::nullopt;
   }
   if (class_column_) {
     SetClassField(terrain, canonical_, value, text, file, line);
-    return;
+    return std::nullopt;
   }
   if (numeric_index_ < 0) ThrowUnknownColumn(given_, text, file, line);
   const NumericColumn& numeric = NumericTable()[static_cast<std::size_t>(numeric_index_)];
@@ -318,7 +318,7 @@ void TerrainColumnRef::Set(TerrainParams* terrain, const std::string& text, cons
     } else {
       ResetPlainToDefault(terrain, numeric);
     }
-    return;
+    return std::nullopt;
   }
   double file_value = 0.0;
   if (!ParseNumber(value, &file_value)) {
@@ -332,6 +332,7 @@ void TerrainColumnRef::Set(TerrainParams* terrain, const std::string& text, cons
                     range_ ? range_->expected : "a number of a physical size (finite in SI units)");
   }
   SetNumericSi(terrain, numeric, si_value);
+  return file_value;
 }
 
 std::optional<double> GetTerrainField(const TerrainParams& terrain, const std::string& column) {

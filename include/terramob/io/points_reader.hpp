@@ -56,7 +56,7 @@ class PointsLayout {
     return false;
   }
   /// Each column as a terrain column, looked up once (set for terrain
-  /// columns only; their ranges for CheckRowTerrainRanges).
+  /// columns only; their ranges checked on the numbers Set returns).
   const std::vector<TerrainColumnRef>& terrain_columns() const { return terrain_columns_; }
 
  private:

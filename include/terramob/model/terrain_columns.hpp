@@ -77,8 +77,11 @@ void SetTerrainField(TerrainParams* terrain, const std::string& column, const st
 class TerrainColumnRef {
  public:
   explicit TerrainColumnRef(const std::string& column);
-  void Set(TerrainParams* terrain, const std::string& text, const std::string& file,
-           long line) const;
+  /// Returns the number set, in file units, for a numeric column given a
+  /// number (so that a reader can check its range without parsing the
+  /// text again); nullopt for a text or class column or an empty field.
+  std::optional<double> Set(TerrainParams* terrain, const std::string& text,
+                            const std::string& file, long line) const;
   /// The column's range (MODEL.md T8, terrain_ranges.hpp); nullptr for a
   /// column without one (text, class, unknown columns).
   const TerrainColumnRange* range() const { return range_; }

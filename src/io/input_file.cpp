@@ -1,5 +1,6 @@
 #include "io/input_file.hpp"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 
 #include <array>
@@ -16,8 +17,7 @@ namespace terramob {
 namespace {
 
 struct InputIdentity {
-  dev_t device;
-  ino_t inode;
+  FileIdentity file;
   std::string path;
 };
 
@@ -31,12 +31,31 @@ std::vector<InputIdentity>& Inputs() {
   return inputs;
 }
 
-void RememberInput(const struct stat& info, const std::string& path) {
-  const std::lock_guard<std::mutex> lock(InputsMutex());
-  for (const InputIdentity& input : Inputs()) {
-    if (input.device == info.st_dev && input.inode == info.st_ino) return;
+/// The identity of the file `info` describes, its birth time read by statx
+/// from `path` (absent where the file system records none or the call fails).
+FileIdentity IdentityOf(const struct stat& info, const std::string& path) {
+  FileIdentity id;
+  id.device = info.st_dev;
+  id.inode = info.st_ino;
+  struct statx extended {};
+  if (::statx(AT_FDCWD, path.c_str(), 0, STATX_INO | STATX_BTIME, &extended) == 0 &&
+      (extended.stx_mask & STATX_BTIME) != 0 && extended.stx_ino == info.st_ino) {
+    id.birth = {static_cast<long long>(extended.stx_btime.tv_sec),
+                static_cast<long>(extended.stx_btime.tv_nsec)};
   }
-  Inputs().push_back({info.st_dev, info.st_ino, path});
+  return id;
+}
+
+void RememberInput(const FileIdentity& id, const std::string& path) {
+  const std::lock_guard<std::mutex> lock(InputsMutex());
+  for (InputIdentity& input : Inputs()) {
+    if (SameFile(input.file, id)) return;
+    if (input.file.device == id.device && input.file.inode == id.inode) {
+      input = {id, path};  // a new file in the inode of an input deleted since
+      return;
+    }
+  }
+  Inputs().push_back({id, path});
 }
 
 [[noreturn]] void ThrowNulByte(const std::string& file, long line) {
@@ -45,6 +64,11 @@ void RememberInput(const struct stat& info, const std::string& path) {
 }
 
 }  // namespace
+
+bool SameFile(const FileIdentity& a, const FileIdentity& b) {
+  if (a.device != b.device || a.inode != b.inode) return false;
+  return !(a.birth && b.birth) || *a.birth == *b.birth;
+}
 
 void OpenInputFile(const std::string& path, const std::string& what) {
   struct stat info {};
@@ -60,7 +84,7 @@ void OpenInputFile(const std::string& path, const std::string& what) {
   if (!probe) {
     throw InputError(path + ": cannot be read (" + std::strerror(errno) + "): expected " + what);
   }
-  RememberInput(info, path);
+  RememberInput(IdentityOf(info, path), path);
 }
 
 void RejectNulBytes(const char* begin, const char* end, const std::string& file, long first_line) {
@@ -95,9 +119,10 @@ bool StripByteOrderMark(std::string* text) {
 void RefuseOutputOverInput(const std::string& out_path) {
   struct stat info {};
   if (out_path.empty() || out_path == "-" || ::stat(out_path.c_str(), &info) != 0) return;
+  const FileIdentity out = IdentityOf(info, out_path);
   const std::lock_guard<std::mutex> lock(InputsMutex());
   for (const InputIdentity& input : Inputs()) {
-    if (input.device == info.st_dev && input.inode == info.st_ino) {
+    if (SameFile(input.file, out)) {
       throw InputError(out_path + ": is the input file '" + input.path +
                        "': expected an output path that is not one of the inputs (writing it "
                        "would destroy the input)");

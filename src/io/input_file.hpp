@@ -6,7 +6,11 @@
 /// file's identity is remembered so that no output replaces it
 /// (RefuseOutputOverInput).
 
+#include <sys/types.h>
+
+#include <optional>
 #include <string>
+#include <utility>
 
 namespace terramob {
 
@@ -36,9 +40,25 @@ std::string ReadStandardInput();
 /// or the whole content of a file); true when there was one.
 bool StripByteOrderMark(std::string* text);
 
+/// Which file a path names: device and inode, and the file's birth time
+/// where the file system records one (statx, STATX_BTIME). The birth time
+/// tells a file apart from a later one given the same inode after the first
+/// was deleted (ext4 reuses freed inodes at once).
+struct FileIdentity {
+  dev_t device = 0;
+  ino_t inode = 0;
+  std::optional<std::pair<long long, long>> birth;  ///< [s, ns] since the epoch
+};
+
+/// True when `a` and `b` are one file: the same device and inode, and the
+/// same birth time where both carry one (without one, device and inode
+/// alone decide: a reused inode is then taken for the old file).
+bool SameFile(const FileIdentity& a, const FileIdentity& b);
+
 /// Throws InputError when the file `out_path` would replace is one of the
-/// inputs opened by OpenInputFile (compared by device and inode, so another
-/// name, a hard link or a symbolic link to an input is refused too):
+/// inputs opened by OpenInputFile (SameFile, so another name, a hard link
+/// or a symbolic link to an input is refused too, and a new file that took
+/// the inode of an input deleted since is not):
 /// "OUT: is the input file 'IN': expected an output path that is not an
 /// input". Nothing happens when `out_path` does not exist yet.
 void RefuseOutputOverInput(const std::string& out_path);

@@ -6,7 +6,11 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 #include <filesystem>
 #include <fstream>
@@ -225,6 +229,55 @@ TEST(InputFile, AnOutputMadeAnInputWhileWritingIsRefusedAtCommit) {
   out.stream() << "x\n";
   EXPECT_THROW(out.Commit(), InputError);
   EXPECT_EQ(ReadRangesFile(moved).size(), 3u);
+}
+
+TEST(InputFile, TheSameFileIsTheSameDeviceInodeAndBirthTime) {
+  FileIdentity a;
+  a.device = 7;
+  a.inode = 42;
+  a.birth = std::make_pair(1000LL, 5L);
+  FileIdentity b = a;
+  EXPECT_TRUE(SameFile(a, b));
+  b.birth = std::make_pair(1000LL, 6L);  // a later file in the same inode
+  EXPECT_FALSE(SameFile(a, b));
+  b.birth.reset();  // no birth time recorded: device and inode decide
+  EXPECT_TRUE(SameFile(a, b));
+  b = a;
+  b.inode = 43;
+  EXPECT_FALSE(SameFile(a, b));
+  b = a;
+  b.device = 8;
+  EXPECT_FALSE(SameFile(a, b));
+}
+
+// A file created after an input was deleted may be given the input's inode
+// (ext4 reuses a freed inode at once): it is not the input, and an output
+// may replace it.
+TEST(InputFile, ANewFileInADeletedInputsInodeIsNotThatInput) {
+  TempDir dir;
+  const std::string input =
+      dir.Write("gone.csv", FileText(kSource + "/tests/data/ranges_cgs.csv"));
+  struct stat before {};
+  ASSERT_EQ(::stat(input.c_str(), &before), 0);
+  ASSERT_EQ(ReadRangesFile(input).size(), 3u);
+  ASSERT_EQ(std::remove(input.c_str()), 0);
+  std::string reused;
+  for (int k = 0; k < 16 && reused.empty(); ++k) {
+    const std::string path = dir.Write("new" + std::to_string(k) + ".csv", "x\n");
+    struct stat info {};
+    ASSERT_EQ(::stat(path.c_str(), &info), 0);
+    if (info.st_ino == before.st_ino && info.st_dev == before.st_dev) reused = path;
+  }
+  if (reused.empty()) GTEST_SKIP() << "the file system gave no new file the deleted inode";
+  struct statx extended {};
+  if (::statx(AT_FDCWD, reused.c_str(), 0, STATX_BTIME, &extended) != 0 ||
+      (extended.stx_mask & STATX_BTIME) == 0) {
+    GTEST_SKIP() << "the file system records no birth time";
+  }
+  AtomicOutput out(reused);
+  out.stream() << "y\n";
+  EXPECT_NO_THROW(out.Commit());
+  EXPECT_EQ(FileText(reused), "y\n");
 }
 
 TEST(InputFile, NulBytesAreFoundOnTheirLine) {

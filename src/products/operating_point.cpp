@@ -93,6 +93,7 @@ OperatingPoint SolveOperatingPoint(const VehicleModel& model, double slope_rad, 
     const bool had = op.solves > 0;
     model.SolveWithPathForce(slip, slope_rad, drag_N, drag_height_m, &s);
     ++op.solves;
+    op.wheel_work += s.wheel_evaluations;
     force = RequiredWheelForce(model, s);
     if (s.status != VehicleStatus::kOk && mobile) {
       mobile = false;

@@ -78,18 +78,29 @@ void CheckSlope(double slope_pct) {
   }
 }
 
-SpeedResult NoGo(SpeedLimit reason, const OperatingPoint& op, int solves) {
+/// The solves of one speed search and their wheel work.
+struct SolveCount {
+  int solves = 0;
+  long wheel_work = 0;
+  void Add(const OperatingPoint& op) {
+    solves += op.solves;
+    wheel_work += op.wheel_work;
+  }
+};
+
+SpeedResult NoGo(SpeedLimit reason, const OperatingPoint& op, const SolveCount& count) {
   SpeedResult r;
   r.limited_by = reason;
   r.nogo = true;
   r.slip = op.slip;
   r.wheel_force_N = op.wheel_force_N;
-  r.solves = solves;
+  r.solves = count.solves;
+  r.wheel_work = count.wheel_work;
   return r;
 }
 
 SpeedResult Moving(const SpeedVehicle& vehicle, double speed, SpeedLimit limit,
-                   const OperatingPoint& op, int solves, double cutoff) {
+                   const OperatingPoint& op, const SolveCount& count, double cutoff) {
   SpeedResult r;
   r.speed_m_per_s = speed;
   r.limited_by = limit;
@@ -100,7 +111,8 @@ SpeedResult Moving(const SpeedVehicle& vehicle, double speed, SpeedLimit limit,
   const double wheel_speed = speed / (1.0 - op.slip);
   r.wheel_power_W = op.wheel_force_N * wheel_speed;
   r.envelope = vehicle.envelope().At(wheel_speed);
-  r.solves = solves;
+  r.solves = count.solves;
+  r.wheel_work = count.wheel_work;
   return r;
 }
 
@@ -245,6 +257,19 @@ std::optional<Prediction> PredictFixedPoint(const SpeedVehicle& vehicle, const O
   return Prediction{v, h(below) < -kSpeedTol};
 }
 
+/// A work state whose wheels (and body) warm-start the first solve of the
+/// walking-speed operating point: those of `shared`, the Go/NoGo state on
+/// this slope, else none (a cold solve). A start only: every solve still
+/// ends on its own tolerances.
+VehicleState WheelsToStartFrom(const VehicleState* shared) {
+  VehicleState work;
+  if (shared != nullptr) {
+    work.axles = shared->axles;
+    work.body = shared->body;
+  }
+  return work;
+}
+
 }  // namespace
 
 SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& vehicle,
@@ -261,8 +286,7 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
   const double alpha = std::atan(slope_pct / 100.0);
   const double h_a = vehicle.drag_height_m();
   const PowertrainEnvelope& envelope = vehicle.envelope();
-  VehicleState work;
-  int solves = 0;
+  SolveCount count;
 
   // Walking speed: no drag; the NoGo verdicts of S6. The Go/NoGo state on
   // this slope at the slip limit, when given and mobile, has the sign of
@@ -276,25 +300,28 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
     at_limit.status = OperatingPointStatus::kTraction;
     at_limit.slip = go_nogo_slope->slip;
     at_limit.wheel_force_N = RequiredWheelForce(model, *go_nogo_slope);
-    return NoGo(SpeedLimit::kTraction, at_limit, 0);
+    return NoGo(SpeedLimit::kTraction, at_limit, SolveCount{});
   }
   // With drag, the point only starts the search (MODEL.md S5): solved to
   // options.start_tolerance, and refined to kOperatingPointTol (from
   // there) only where its own root decides the answer.
   const bool drag = vehicle.drag_area_m2() > 0.0;
+  // Shared, the state also gives the first solve's wheels their warm starts
+  // (MODEL.md S5, "The walking-speed point as a start").
+  VehicleState work = WheelsToStartFrom(shared ? go_nogo_slope : nullptr);
   OperatingPoint op0 = SolveOperatingPoint(model, alpha, 0.0, h_a, options.slip_limit, &work,
                                            nullptr, shared ? &go_nogo_slope->drawbar_N : nullptr,
                                            drag ? options.start_tolerance : kOperatingPointTol);
-  solves += op0.solves;
+  count.Add(op0);
   bool op0_refined = !drag;
   auto refine_op0 = [&] {
     if (op0_refined) return;
     op0_refined = true;
     const OperatingPoint start = op0;
     op0 = SolveOperatingPoint(model, alpha, 0.0, h_a, options.slip_limit, &work, &start);
-    solves += op0.solves;
+    count.Add(op0);
   };
-  if (!op0.ok()) return NoGo(NoGoReason(op0), op0, solves);
+  if (!op0.ok()) return NoGo(NoGoReason(op0), op0, count);
   double t0 = TopGroundSpeed(envelope, op0);
   double cap = 0.0;
   SpeedLimit cap_limit = SpeedLimit::kMaxSpeed;
@@ -311,18 +338,18 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
     if (!first || first->jump) {
       first.reset();
       refine_op0();
-      if (!op0.ok()) return NoGo(NoGoReason(op0), op0, solves);
+      if (!op0.ok()) return NoGo(NoGoReason(op0), op0, count);
       t0 = TopGroundSpeed(envelope, op0);
     }
   }
-  if (t0 == PowertrainEnvelope::kNoSpeed) return NoGo(SpeedLimit::kPowertrain, op0, solves);
+  if (t0 == PowertrainEnvelope::kNoSpeed) return NoGo(SpeedLimit::kPowertrain, op0, count);
 
   const double cutoff = options.cutoff_m_per_s;
   // v^ <= T(0) since T does not increase: the top of the search where T(0)
   // is known to the full tolerance, else the cap.
   const double v_hi = op0_refined ? std::min(cap, t0) : cap;
   const SpeedLimit hi_limit = op0_refined && t0 < cap ? SpeedLimit::kPowertrain : cap_limit;
-  if (!drag || v_hi == 0.0) return Moving(vehicle, v_hi, hi_limit, op0, solves, cutoff);
+  if (!drag || v_hi == 0.0) return Moving(vehicle, v_hi, hi_limit, op0, count, cutoff);
 
   // With drag: the operating point at each trial speed, warm from the last.
   OperatingPoint last = op0;
@@ -330,7 +357,7 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
     const OperatingPoint near = last.ok() ? last : op0;
     last = SolveOperatingPoint(model, alpha, AerodynamicDrag_N(vehicle.drag_area_m2(), v), h_a,
                                options.slip_limit, &work, &near);
-    solves += last.solves;
+    count.Add(last);
     return last;
   };
   // T(v) >= v exactly when v is feasible (header); T does not increase.
@@ -385,7 +412,7 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
     const OperatingPoint op = evaluate(trial);
     const double t = top(op);
     if (op.ok() && trial <= t * (1.0 + kFeasibleSlack)) {
-      if (trial == v_hi) return Moving(vehicle, v_hi, hi_limit, op, solves, cutoff);
+      if (trial == v_hi) return Moving(vehicle, v_hi, hi_limit, op, count, cutoff);
       lo = trial;
       h_lo = trial - t;
       lo_op = op;
@@ -413,19 +440,20 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
   // from the walking-speed point at the full tolerance.
   if (lo == 0.0) {
     refine_op0();
-    return NoGo(op0.ok() ? SpeedLimit::kTraction : NoGoReason(op0), op0, solves);
+    return NoGo(op0.ok() ? SpeedLimit::kTraction : NoGoReason(op0), op0, count);
   }
   // What fails just above lo: the speed tried there, or else (ended by
   // T(lo) - lo) the envelope.
   const SpeedLimit found =
       hi_tried && hi - lo <= kSpeedTol ? hi_limit_found : SpeedLimit::kPowertrain;
-  return Moving(vehicle, lo, found, lo_op, solves, cutoff);
+  return Moving(vehicle, lo, found, lo_op, count, cutoff);
 }
 
 SpeedResult CombineBothWays(const SpeedResult& up, const SpeedResult& down, double cutoff_m_per_s) {
   const bool up_slower = up.nogo || (!down.nogo && up.speed_m_per_s <= down.speed_m_per_s);
   SpeedResult r = up_slower ? up : down;
   r.solves = up.solves + down.solves;
+  r.wheel_work = up.wheel_work + down.wheel_work;
   const double a = up.speed_m_per_s, b = down.speed_m_per_s;
   r.speed_m_per_s = (up.nogo || down.nogo || a <= 0.0 || b <= 0.0) ? 0.0 : 2.0 * a * b / (a + b);
   r.go = !r.nogo && r.speed_m_per_s > 0.0 && r.speed_m_per_s >= cutoff_m_per_s;

@@ -56,6 +56,8 @@ struct OperatingPoint {
   /// dg_dslip, how F_req follows the drag, dF_req/dF_a = dforce_dslip / dg_dslip.
   double dforce_dslip = 0.0;
   int solves = 0;  ///< SolveWithPathForce calls made
+  /// Their wheel work: VehicleState::wheel_evaluations summed over them.
+  long wheel_work = 0;
 
   bool ok() const { return status == OperatingPointStatus::kOk; }
 };

@@ -137,6 +137,7 @@ struct SpeedResult {
   double wheel_power_W = 0.0;  ///< [W] F_req v_t at v_smg (negative: braking)
   EnvelopeValue envelope;      ///< F_av and the gear at v_t = v_smg / (1 - i*)
   int solves = 0;              ///< one-pass vehicle solves used
+  long wheel_work = 0;         ///< their wheel work (OperatingPoint::wheel_work summed)
 };
 
 /// S6: a unit NoGo by the vehicle-cone-index verdict (MODEL.md C3,
@@ -167,7 +168,8 @@ SpeedResult ComputeSpeedMadeGood(const VehicleModel& model, const SpeedVehicle& 
 /// Its DP has the sign of the walking-speed g(limit) (docs/MODEL.md S3):
 /// when it is mobile and its DP < 0 the unit is traction NoGo without a
 /// solve (slip and wheel force then from that state, as gonogo's verdict);
-/// otherwise its DP takes the place of the solve at the slip limit. A state
+/// otherwise its DP takes the place of the solve at the slip limit and its
+/// wheels warm-start the walking-speed point's first solve. A state
 /// that is not mobile, or at another slip or slope, is not used. The speed
 /// is that of the call without it to the search tolerance. Pass it only
 /// when the level state it was solved from is mobile too (batch and uq do

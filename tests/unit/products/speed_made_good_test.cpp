@@ -299,6 +299,38 @@ TEST(SpeedMadeGood, TheSpeedIsFeasibleAndTwoTolerancesFasterIsNotOnEveryKrcSoil)
   EXPECT_LT(edge.solves, 40);
 }
 
+// The shared Go/NoGo state's wheels warm-start the walking-speed point's
+// first solve (MODEL.md S5, "The walking-speed point as a start"): against
+// the same state without its wheels (a cold first solve), less wheel work
+// for the same speeds.
+TEST(SpeedMadeGood, TheSharedStatesWheelsWarmStartTheWalkingSpeedPoint) {
+  const VehicleParams v = FedAlpha();
+  const SpeedVehicle sv(v);
+  long work_warm = 0, work_cold = 0;
+  int cases = 0;
+  for (const std::string& soil : kKrcSoils) {
+    const VehicleModel model(v, Db().Find(soil));
+    const SlopeHoldLevel level = SolveGoNoGoLevel(model);
+    for (double s = -20.0; s <= 40.0; s += 10.0) {
+      VehicleState slope;
+      EvaluateGoNoGo(model, level, s, &slope);
+      if (slope.status != VehicleStatus::kOk || slope.drawbar_N < 0.0) continue;
+      VehicleState without_wheels = slope;
+      without_wheels.axles.clear();
+      const SpeedResult warm = ComputeSpeedMadeGood(model, sv, s, {}, {}, &slope);
+      const SpeedResult cold = ComputeSpeedMadeGood(model, sv, s, {}, {}, &without_wheels);
+      EXPECT_EQ(warm.limited_by, cold.limited_by) << soil << " " << s;
+      EXPECT_NEAR(warm.speed_m_per_s, cold.speed_m_per_s, kSpeedTol) << soil << " " << s;
+      EXPECT_GT(warm.wheel_work, 0) << soil << " " << s;
+      work_warm += warm.wheel_work;
+      work_cold += cold.wheel_work;
+      ++cases;
+    }
+  }
+  EXPECT_GT(cases, 20);
+  EXPECT_LT(work_warm, work_cold) << work_warm << " vs " << work_cold;
+}
+
 TEST(SpeedMadeGood, SharingTheGoNoGoStateGivesTheSameSpeedWithFewerSolves) {
   const VehicleParams v = FedAlpha();
   const SpeedVehicle sv(v);

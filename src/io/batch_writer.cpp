@@ -50,9 +50,17 @@ std::string BatchHeaderLine(const std::vector<std::string>& input_columns, Colum
 }
 
 std::string FormatBatchRow(const Point& point, const BatchOutcome& outcome) {
+  // Appended in place: the input fields as read, then the results.
+  constexpr std::size_t kCharsPerField = 24;
   std::string row;
-  for (const std::string& field : point.fields) row += QuoteCsvField(field) + ",";
-  return row + CsvFieldsText(BatchOutcomeColumns(), BatchOutcomeFields(outcome)) + "\n";
+  row.reserve(kCharsPerField * (point.fields.size() + BatchOutcomeColumns().size()));
+  for (const std::string& field : point.fields) {
+    AppendQuotedCsvField(field, &row);
+    row += ',';
+  }
+  AppendCsvFields(BatchOutcomeColumns(), BatchOutcomeFields(outcome), &row);
+  row += '\n';
+  return row;
 }
 
 }  // namespace terramob

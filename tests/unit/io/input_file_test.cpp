@@ -4,14 +4,13 @@
 
 #include "io/input_file.hpp"
 
+#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cstdio>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -255,8 +254,7 @@ TEST(InputFile, TheSameFileIsTheSameDeviceInodeAndBirthTime) {
 // may replace it.
 TEST(InputFile, ANewFileInADeletedInputsInodeIsNotThatInput) {
   TempDir dir;
-  const std::string input =
-      dir.Write("gone.csv", FileText(kSource + "/tests/data/ranges_cgs.csv"));
+  const std::string input = dir.Write("gone.csv", FileText(kSource + "/tests/data/ranges_cgs.csv"));
   struct stat before {};
   ASSERT_EQ(::stat(input.c_str(), &before), 0);
   ASSERT_EQ(ReadRangesFile(input).size(), 3u);

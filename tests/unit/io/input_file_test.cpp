@@ -145,7 +145,7 @@ TEST(InputFile, EveryReaderRefusesANulByteNamingFileAndLine) {
 TEST(InputFile, EveryReaderRefusesPlusMinus) {
   TempDir dir;
   const std::vector<std::pair<std::string, std::string>> edits = {
-      {"terrain", ",1.74,"},   {"units", "u2,20,"},       {"points", ",0.7,"},
+      {"terrain", ",1.74,"},   {"units", "u2,20,"},      {"points", ",0.7,"},
       {"ranges", ",500,"},     {"uncertainty", ",0.3,"}, {"bevameter", ",0.005,"},
       {"vehicle", "= 1.5916"},
   };

@@ -45,15 +45,15 @@ int RunBatchCommand(int argc, char** argv) {
       "out", po::value(&out_path)->required()->value_name("FILE"),
       "output CSV; rows go to FILE.partial, renamed to FILE at the end; - (standard output) or "
       "a path that is not a regular file (a FIFO, /dev/stdout) is streamed into, in order, "
-      "without --resume")(
-      "threads", ThreadsOption(&batch.threads)->value_name("N"),
-      "worker threads in [0, 1024] (0: one per hardware thread)")(
+      "without --resume")("threads", ThreadsOption(&batch.threads)->value_name("N"),
+                          "worker threads in [0, 1024] (0: one per hardware thread)")(
       "resume", po::bool_switch(&batch.resume),
       "continue FILE.partial of an interrupted run (same points file and options)")(
       "block-rows",
       IntegerOption(&batch.chunk_rows, "--block-rows", "a row count", 1, kMaxBlockRows)
           ->value_name("N"),
-      "rows in [1, 65536] a thread evaluates at a time; a block of work (and under MPI a message) is "
+      "rows in [1, 65536] a thread evaluates at a time (fewer at the end of a block of work, so "
+      "that the threads finish together); a block of work (and under MPI a message) is "
       "N x 4 x threads rows; the output does not depend on it")(
       "slip-limit", SlipLimitOption(&batch.slip_limit, "--slip-limit")->value_name("S"),
       "Go/NoGo slip limit in (0, 1] of grade_equilibrium_pct, the verdicts, "
@@ -74,7 +74,9 @@ int RunBatchCommand(int argc, char** argv) {
                         "Evaluates every point (terrain + slope): level-ground DP/W at 20 % and "
                         "90 % slip, gradeability (rule and equilibrium), Go/NoGo at the point's "
                         "slope at the slip limit, with gonogo's dp_coeff_slope_equilibrium, "
-                        "margin and reason. Output in input order, byte for byte the same "
+                        "margin and reason, and, for a vehicle with a [powertrain], the "
+                        "speed-made-good uphill at that slope (speed_kmh, limited_by; empty "
+                        "without one). Output in input order, byte for byte the same "
                         "whatever the threads, block size or MPI ranks; a summary on stderr at "
                         "the end, and a progress bar when stderr is a terminal (--quiet: "
                         "neither).",

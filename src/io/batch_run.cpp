@@ -66,14 +66,16 @@ std::uint64_t ValidatePoints(PointsReader* reader, const TerrainDatabase* databa
 }
 
 // Parses and evaluates `lines` (rows of the points file `path` of columns
-// `layout`) on `threads` threads, in blocks of `block` rows; hands each to
-// sink(k, point, outcome). `speed` (may be null) adds the speed columns.
+// `layout`) on `threads` threads, in blocks of at most `block` rows that
+// taper at the end (ParallelForTapered: a row depends on itself alone);
+// hands each to sink(k, point, outcome). `speed` (may be null) adds the
+// speed columns.
 template <typename Sink>
 void EvaluateLines(const VehicleParams& vehicle, const VehicleOptions& model_options,
                    const SpeedVehicle* speed, double slip_limit, const PointsLayout& layout,
                    const std::string& path, const std::vector<PointLine>& lines, std::size_t block,
                    int threads, const TerrainDatabase* database, const Sink& sink) {
-  ParallelForBlocks(lines.size(), block, threads, [&](std::size_t begin, std::size_t end) {
+  ParallelForTapered(lines.size(), block, threads, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const Point point = ParsePointRow(layout, lines[k].text, path, lines[k].line, database);
       sink(k, point,

@@ -1,7 +1,7 @@
 #pragma once
 /// `batch` over a points file: streaming, multithreaded, order-stable and
 /// resumable (studies/batch.hpp evaluates each point; this file reads the
-/// points, hands them to ParallelForBlocks in waves of chunk_rows x
+/// points, hands them to ParallelForTapered in waves of chunk_rows x
 /// chunks_per_thread x threads rows, and appends each wave's rows, in input
 /// order, to a ResumableOutput).
 ///
@@ -39,7 +39,9 @@ using BatchProgress = std::function<void(std::uint64_t rows_done, std::uint64_t 
 struct BatchOptions {
   int threads = 0;              ///< worker threads; <= 0: std::thread::hardware_concurrency()
   bool resume = false;          ///< continue OUT.partial (see the header comment)
-  std::size_t chunk_rows = 64;  ///< rows per chunk handed to a worker, >= 1
+  /// Rows per chunk handed to a worker, >= 1 (at most; fewer at the end of
+  /// a wave, where the chunks taper: ParallelForTapered).
+  std::size_t chunk_rows = 64;
   /// Chunks in flight per worker (read, being solved, or waiting to be written), >= 1.
   std::size_t chunks_per_thread = 4;
   BatchProgress progress;  ///< called by the writer after each chunk (may be empty)

@@ -1,8 +1,8 @@
 #pragma once
 /// The one parallel loop of the studies and products that evaluate many
 /// independent cases (gonogo, uq, batch, speed, map): a parallel-for over
-/// index blocks on std::threads, with one thread-count rule for every
-/// `threads` option.
+/// index blocks on std::threads (blocks of one size, or tapering at the end
+/// for batch), with one thread-count rule for every `threads` option.
 
 #include <cstddef>
 #include <functional>
@@ -22,6 +22,24 @@ std::size_t ResolveThreads(int threads);
 /// ones finish, and the first exception is rethrown in the caller.
 void ParallelForBlocks(std::size_t count, std::size_t block, int threads,
                        const std::function<void(std::size_t begin, std::size_t end)>& body);
+
+/// ParallelForBlocks with blocks that taper at the end, so that the
+/// threads finish together: a block starting at `begin` has
+/// TaperedBlockSize(count, begin, block, workers) indices, `block` while at
+/// least 2 x block x workers indices are left, then half the remainder
+/// shared among the workers (at least one), with workers =
+/// min(ResolveThreads(threads), count / block rounded up). With blocks of
+/// `block` alone, the last of a pass waits on average half a block for the
+/// slowest; a batch of 512 rows in blocks of 64 on 2 threads lost about 3 %
+/// of the wall time so (docs/PERFORMANCE.md, "Blocks that taper"). Blocks
+/// are handed out in index order; the partition depends on (count, block,
+/// workers) alone, not on the threads' timing. Errors as ParallelForBlocks.
+void ParallelForTapered(std::size_t count, std::size_t block, int threads,
+                        const std::function<void(std::size_t begin, std::size_t end)>& body);
+
+/// The size of ParallelForTapered's block starting at `begin` < `count`.
+std::size_t TaperedBlockSize(std::size_t count, std::size_t begin, std::size_t block,
+                             std::size_t workers);
 
 /// ParallelForBlocks with blocks of one index: body(k) for k < count.
 template <typename Body>

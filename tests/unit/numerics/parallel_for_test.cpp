@@ -1,10 +1,12 @@
 // The one parallel loop (numerics/parallel_for.hpp): every index once, in
-// blocks of the asked size, on several threads at once, errors rethrown.
+// blocks of the asked size (or tapering at the end), on several threads at
+// once, errors rethrown.
 
 #include "terramob/numerics/parallel_for.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -92,6 +94,84 @@ TEST(ParallelForBlocks, RethrowsTheErrorOfABodyAndStopsHandingOutBlocks) {
 TEST(ParallelForBlocks, RefusesAnEmptyBlock) {
   EXPECT_THROW(ParallelForBlocks(3, 0, 1, [](std::size_t, std::size_t) {}),
                std::invalid_argument);
+}
+
+// The blocks ParallelForTapered ran, sorted by their first index.
+std::vector<std::pair<std::size_t, std::size_t>> TaperedBlocks(
+    std::size_t count, std::size_t block, int threads, std::vector<std::atomic<int>>* hits) {
+  std::mutex mutex;
+  std::vector<std::pair<std::size_t, std::size_t>> blocks;
+  ParallelForTapered(count, block, threads, [&](std::size_t begin, std::size_t end) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex);
+      blocks.emplace_back(begin, end);
+    }
+    for (std::size_t k = begin; k < end; ++k) ++(*hits)[k];
+  });
+  std::sort(blocks.begin(), blocks.end());
+  return blocks;
+}
+
+TEST(ParallelForTapered, EveryIndexOnceInBlocksThatShrinkToOneAtTheEnd) {
+  for (std::size_t count : {0u, 1u, 7u, 64u, 512u, 1000u}) {
+    for (std::size_t block : {1u, 3u, 64u, 5000u}) {
+      for (int threads : {1, 2, 5}) {
+        std::vector<std::atomic<int>> hits(count);
+        const auto blocks = TaperedBlocks(count, block, threads, &hits);
+        for (std::size_t k = 0; k < count; ++k) {
+          ASSERT_EQ(hits[k].load(), 1) << count << " " << block << " " << threads << " at " << k;
+        }
+        const std::size_t workers =
+            std::min<std::size_t>(static_cast<std::size_t>(threads), (count + block - 1) / block);
+        std::size_t expected_begin = 0;
+        for (const auto& [begin, end] : blocks) {
+          ASSERT_EQ(begin, expected_begin);  // contiguous, in index order
+          const std::size_t size = end - begin;
+          EXPECT_GE(size, 1u);
+          EXPECT_LE(size, block);
+          if (workers > 1) {
+            // The size is a function of where the block starts.
+            EXPECT_EQ(size, TaperedBlockSize(count, begin, block, workers));
+          } else {
+            EXPECT_EQ(size, std::min(block, count - begin));  // one thread: plain blocks
+          }
+          expected_begin = end;
+        }
+        EXPECT_EQ(expected_begin, count);
+        if (workers > 1) {
+          EXPECT_EQ(blocks.back().second - blocks.back().first, 1u);
+        }
+      }
+    }
+  }
+}
+
+TEST(ParallelForTapered, FullBlocksWhileManyAreLeftThenHalfTheRemainderPerWorker) {
+  // 512 rows in blocks of 64 on 2 workers (a batch wave): 64 while at least
+  // 256 are left, then (left / 4), at least 1.
+  EXPECT_EQ(TaperedBlockSize(512, 0, 64, 2), 64u);
+  EXPECT_EQ(TaperedBlockSize(512, 256, 64, 2), 64u);
+  EXPECT_EQ(TaperedBlockSize(512, 320, 64, 2), 48u);
+  EXPECT_EQ(TaperedBlockSize(512, 508, 64, 2), 1u);
+  EXPECT_EQ(TaperedBlockSize(512, 511, 64, 2), 1u);
+  EXPECT_EQ(TaperedBlockSize(10, 9, 64, 8), 1u);
+}
+
+TEST(ParallelForTapered, RethrowsTheErrorOfABodyAndRefusesAnEmptyBlock) {
+  EXPECT_THROW(ParallelForTapered(10000, 4, 2,
+                                  [&](std::size_t begin, std::size_t end) {
+                                    if (begin <= 10 && 10 < end) throw std::runtime_error("10");
+                                  }),
+               std::runtime_error);
+  std::vector<std::size_t> ran;
+  EXPECT_THROW(ParallelForTapered(5, 1, 1,
+                                  [&](std::size_t begin, std::size_t) {
+                                    ran.push_back(begin);
+                                    if (begin == 2) throw std::logic_error("serial");
+                                  }),
+               std::logic_error);
+  EXPECT_EQ(ran, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_THROW(ParallelForTapered(3, 0, 1, [](std::size_t, std::size_t) {}), std::invalid_argument);
 }
 
 TEST(ParallelFor, VisitsEachIndexOnce) {

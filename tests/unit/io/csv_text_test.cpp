@@ -110,6 +110,20 @@ TEST(CsvLine, QuoteCsvFieldRoundTrips) {
   EXPECT_EQ(QuoteCsvField("a,b"), "\"a,b\"");
 }
 
+TEST(CsvLine, EachOfTheFourSpecialCharactersAnywhereInAFieldQuotesIt) {
+  for (const char special : {',', '"', '\r', '\n'}) {
+    for (const std::size_t at : {0u, 5u, 10u}) {
+      std::string field = "1285.04055021";  // a number of the batch's rows, plain alone
+      ASSERT_EQ(QuoteCsvField(field), field);
+      field.insert(at, 1, special);
+      const std::string quoted = QuoteCsvField(field);
+      ASSERT_GE(quoted.size(), field.size() + 2) << int(special) << " at " << at;
+      EXPECT_EQ(quoted.front(), '"') << int(special) << " at " << at;
+      EXPECT_EQ(quoted.back(), '"') << int(special) << " at " << at;
+    }
+  }
+}
+
 TEST(CsvLine, AppendQuotedCsvFieldAppendsWhatQuoteCsvFieldGives) {
   // Blanks at either end (TrimBlanks would cut them) are quoted; inside they are not.
   const std::vector<std::string> fields = {

@@ -19,6 +19,10 @@ numbers must agree within the tolerance of their column:
     tolerance in force, 1e-6 of the row's summed axle loads (~W) [N, N m]
     (an axle's load is V3's DP times h/L, and its forces follow it:
     docs/MODEL.md V3)
+  tractive_efficiency in a row with drawbar_coeff D (a drawbar table):
+    eta = D W / (sum T omega / v), so D's tolerance 1e-6 moves it by
+    eta 1e-6 / |D| and the wheel power's 1e-6 relative by eta 1e-6:
+                                                      eta (1e-6 / |D| + 1e-6) absolute
   coordinates in an SVG figure (printed to 0.01)      0.01 absolute
   every other number                                  1e-6 relative (floor 1e-9)
 
@@ -39,8 +43,11 @@ import sys
 AXLE_FORCE = re.compile(r"^axle\d+_\w+_(n|nm)$")
 
 
-def tolerance(column, row_load_N=None):
+def tolerance(column, row_load_N=None, row_efficiency=None):
     name = column.lower()
+    if name == "tractive_efficiency" and row_efficiency:
+        eta, d = row_efficiency
+        return ("abs", max(abs(eta) * (1e-6 / abs(d) + 1e-6), 1e-9))
     if name.endswith("_m"):
         return ("abs", 1e-7)
     if name.endswith("_cm") or "_cm_" in name:
@@ -98,8 +105,8 @@ class Report:
         self.failures = []
         self.largest = {}  # (file, column) -> (diff, ratio)
 
-    def number(self, where, column, a, b, row_load_N=None):
-        kind, limit = tolerance(column, row_load_N)
+    def number(self, where, column, a, b, row_load_N=None, row_efficiency=None):
+        kind, limit = tolerance(column, row_load_N, row_efficiency)
         diff, ratio = excess(kind, limit, a, b)
         key = (where, column)
         if diff > self.largest.get(key, (0.0, 0.0))[0]:
@@ -107,13 +114,25 @@ class Report:
         if not ratio <= 1.0:
             self.failures.append(f"{where}: {column}: {a!r} against {b!r}")
 
-    def cell(self, where, column, a, b, row_load_N=None):
+    def cell(self, where, column, a, b, row_load_N=None, row_efficiency=None):
         x, y = number(a), number(b)
         if x is None or y is None:
             if a != b:
                 self.failures.append(f"{where}: {column}: '{a}' against '{b}'")
             return
-        self.number(where, column, x, y, row_load_N)
+        self.number(where, column, x, y, row_load_N, row_efficiency)
+
+
+def efficiency_context(header, row):
+    """(eta, D) of a row with tractive_efficiency and drawbar_coeff columns
+    (a drawbar table), None otherwise or where D is 0 or not a number."""
+    if "tractive_efficiency" not in header or "drawbar_coeff" not in header:
+        return None
+    eta = number(row[header.index("tractive_efficiency")])
+    d = number(row[header.index("drawbar_coeff")])
+    if eta is None or d is None or not math.isfinite(eta) or not math.isfinite(d) or d == 0.0:
+        return None
+    return (eta, d)
 
 
 def compare_csv(name, old, new, report):
@@ -134,9 +153,10 @@ def compare_csv(name, old, new, report):
             report.failures.append(f"{name}:{line}: cell count differs")
             continue
         load = row_load(load_columns, a)
+        efficiency = efficiency_context(header, a)
         for k, (x, y) in enumerate(zip(a, b)):
             column = header[k] if k < len(header) else f"column {k + 1}"
-            report.cell(f"{name}:{line}", column, x, y, load)
+            report.cell(f"{name}:{line}", column, x, y, load, efficiency)
 
 
 TOKEN = re.compile(r"[\s,|=]+")

@@ -110,6 +110,12 @@ struct UqContext {
   const VehicleOptions& model_options;
   const UqOptions& options;
   const SpeedVehicle* speed;  ///< null without the speed
+  /// The options of a drawn sample's model: model_options without the
+  /// nested start (nested_start.hpp). A sample's level solve starts from the
+  /// unit's state carried to its terrain (level_start.hpp), so the coarse
+  /// model would only be built, never used (+1.7 % on the 10^6 samples,
+  /// docs/PERFORMANCE.md "The nested start").
+  VehicleOptions sample_options;
 };
 
 void PrepareUnit(const UqContext& context, const std::vector<ParameterUncertainty>& uncertainties,
@@ -180,7 +186,7 @@ void EvaluateSample(const UqContext& context, const UnitWork& work, const Terrai
     JudgeSample(context, work, *work.model, work.level, slope_pct, out);
     return;
   }
-  const VehicleModel model(context.vehicle, terrain, context.model_options);
+  const VehicleModel model(context.vehicle, terrain, context.sample_options);
   // As EvaluateGoNoGo(model, slope_pct, slip_limit), keeping the level
   // states, started from the unit's nominal state carried to the drawn
   // terrain (level_start.hpp: the same within the solver tolerances; every
@@ -568,7 +574,10 @@ std::vector<UqResult> EvaluateUnitsUncertainty(
   // Throws InputError (before any work) when the vehicle has no [powertrain].
   const std::optional<SpeedVehicle> speed =
       options.speed ? std::optional<SpeedVehicle>(vehicle) : std::nullopt;
-  const UqContext context{vehicle, model_options, options, speed ? &*speed : nullptr};
+  VehicleOptions sample_options = model_options;
+  sample_options.nested_start = false;
+  const UqContext context{vehicle, model_options, options, speed ? &*speed : nullptr,
+                          sample_options};
   std::vector<UnitWork> work(units.size());
   for (std::size_t k = 0; k < units.size(); ++k) {
     work[k].unit = &units[k];

@@ -5,6 +5,7 @@
 
 #include "terramob/numerics/root_finding.hpp"
 #include "terramob/vehicle/axle_loads.hpp"
+#include "terramob/vehicle/nested_start.hpp"
 #include "terramob/vehicle/track_overlap.hpp"
 
 namespace terramob {
@@ -99,6 +100,9 @@ VehicleModel::VehicleModel(const VehicleParams& vehicle, const TerrainParams& te
         break;
       }
     }
+  }
+  if (UsesNestedStart(vehicle, terrain, options)) {
+    coarse_ = std::make_shared<const VehicleModel>(vehicle, terrain, NestedStartOptions(options));
   }
 }
 
@@ -318,7 +322,18 @@ void VehicleModel::SolveWithPathForce(double slip, double slope_rad, double forc
 
 VehicleState VehicleModel::Solve(double slip, double slope_rad, double drawbar_guess_N,
                                  const VehicleState* previous) const {
+  if (previous || !coarse_) return SolveFrom(slip, slope_rad, drawbar_guess_N, previous, 0);
+  // The nested start (nested_start.hpp): the coarse model's state, when mobile.
+  const VehicleState start = coarse_->Solve(slip, slope_rad, drawbar_guess_N);
+  if (start.status != VehicleStatus::kOk)
+    return SolveFrom(slip, slope_rad, drawbar_guess_N, nullptr, 0);
+  return SolveFrom(slip, slope_rad, start.drawbar_N, &start, start.wheel_evaluations);
+}
+
+VehicleState VehicleModel::SolveFrom(double slip, double slope_rad, double drawbar_guess_N,
+                                     const VehicleState* previous, long work_spent) const {
   VehicleState state;
+  state.wheel_evaluations = work_spent;
   if (previous) {
     state.axles = previous->axles;
     state.body = previous->body;

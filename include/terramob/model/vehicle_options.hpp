@@ -15,6 +15,10 @@ struct VehicleOptions {
   /// the FED-Alpha, four orders below the resolution of a drawbar test).
   double drawbar_tolerance = 1e-6;
   int max_iterations = 50;  ///< V3 iterations before "not-converged"
+  /// MODEL.md V3, "Nested start": a solve with no previous state starts from
+  /// the same solve on a coarse model (vehicle/nested_start.hpp). The answer
+  /// is the same to the tolerances; false solves from the guess alone.
+  bool nested_start = true;
 };
 
 /// Checks the bounds and the wheel options; throws InputError naming the option.

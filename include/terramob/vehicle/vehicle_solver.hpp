@@ -86,7 +86,11 @@ class VehicleModel {
   /// loads. `drawbar_guess_N` starts the iteration (e.g. the previous slip's
   /// DP); `previous` (optional), a state at a nearby slip or slope, warm-starts
   /// the wheel solves and, with its residual slope, the first V3 step.
-  /// Neither changes the answer beyond the tolerances.
+  /// Without `previous`, where VehicleOptions::nested_start applies
+  /// (nested_start.hpp), the coarse model's state at the same slip and slope
+  /// (from `drawbar_guess_N`) is the start when it is mobile; one that is not
+  /// is discarded, work included, and the solve starts from the guess. None
+  /// of these changes the answer beyond the tolerances.
   VehicleState Solve(double slip, double slope_rad, double drawbar_guess_N = 0.0,
                      const VehicleState* previous = nullptr) const;
 
@@ -130,8 +134,16 @@ class VehicleModel {
                          double slope_rad, WheelResult* wheel, long* work) const;
   void Summarise(VehicleState* state) const;
 
+  /// Solve's iteration from `previous` (may be null), with `work_spent`
+  /// wheel work already counted against the state's budget.
+  VehicleState SolveFrom(double slip, double slope_rad, double drawbar_guess_N,
+                         const VehicleState* previous, long work_spent) const;
+
   VehicleParams vehicle_;
   VehicleOptions options_;
+  /// The coarse model of the nested start (nested_start.hpp); null where
+  /// it does not apply.
+  std::shared_ptr<const VehicleModel> coarse_;
   /// One model per axle (its tire on the terrain), of the terrain's kind.
   std::vector<std::shared_ptr<const WheelTerrainModel>> wheels_;
   std::vector<int> rut_source_;  ///< per axle: preceding overlapping axle, -1 virgin

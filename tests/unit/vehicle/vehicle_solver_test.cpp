@@ -312,8 +312,11 @@ TEST(VehicleSolverWarmStart, AtADrawbarFromANearbyStateIsTheSameStateInLessWork)
 }
 
 // The residual slope dg/dDP is -1 plus the load transfer's effect; a warm
-// state's slope makes the first V3 step a Newton step, which needs fewer
-// iterations than the fixed-point step (slope -1) from the same state.
+// state's slope makes the first V3 step a Newton step: from the same first
+// residual its trial lands far closer to the root than the fixed-point step
+// (slope -1), and the solve takes one iteration fewer (on CGS dry from the
+// level state at 90 %: at 2 to 8 deg; from 10 deg on, the first residual's
+// error leaves both at three).
 TEST(VehicleSolverWarmStart, ResidualSlopeStartsV3WithANewtonStep) {
   const VehicleModel model(FedAlpha(), Db().Find("krc_cgs_dry_2018_06_05"));
   const VehicleState level = model.Solve(0.9, 0.0);
@@ -322,8 +325,16 @@ TEST(VehicleSolverWarmStart, ResidualSlopeStartsV3WithANewtonStep) {
   EXPECT_LT(level.residual_slope, -0.9);
   VehicleState without_slope = level;
   without_slope.residual_slope = 0.0;
-  const double alpha = 10.0 * M_PI / 180.0;
+  const double alpha = 6.0 * M_PI / 180.0;
   const double guess = level.drawbar_N - level.weight_N * std::sin(alpha);
+  // The first residual and the two first steps, as Solve takes them.
+  const double g0 = model.SolveAtDrawbar(0.9, alpha, guess, &level).drawbar_N - guess;
+  const double newton_trial = guess - g0 / level.residual_slope;
+  const double fixed_point_trial = guess + g0;
+  const auto residual = [&](double dp) {
+    return model.SolveAtDrawbar(0.9, alpha, dp, &level).drawbar_N - dp;
+  };
+  EXPECT_LT(std::fabs(residual(newton_trial)), 0.05 * std::fabs(residual(fixed_point_trial)));
   const VehicleState newton = model.Solve(0.9, alpha, guess, &level);
   const VehicleState fixed_point = model.Solve(0.9, alpha, guess, &without_slope);
   ASSERT_EQ(newton.status, VehicleStatus::kOk);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -72,28 +73,33 @@ TEST(ParallelForBlocks, RunsBlocksOnSeveralThreadsAtOnce) {
   EXPECT_TRUE(all_met.load());
 }
 
-TEST(ParallelForBlocks, RethrowsTheErrorOfABodyAndStopsHandingOutBlocks) {
+using ParallelLoop = void (*)(std::size_t, std::size_t, int,
+                              const std::function<void(std::size_t, std::size_t)>&);
+
+// The error of a body reaches the caller of `loop` (ParallelForBlocks or
+// ParallelForTapered), and no block starts after it on one thread.
+void ExpectRethrowsAndStops(ParallelLoop loop) {
   // On several threads: the first error reaches the caller (how many other
   // blocks ran before the others saw it depends on the scheduler).
-  EXPECT_THROW(ParallelForBlocks(10000, 1, 2,
-                                 [&](std::size_t begin, std::size_t) {
-                                   if (begin == 10) throw std::runtime_error("block 10");
-                                 }),
+  EXPECT_THROW(loop(10000, 4, 2,
+                    [&](std::size_t begin, std::size_t end) {
+                      if (begin <= 10 && 10 < end) throw std::runtime_error("index 10");
+                    }),
                std::runtime_error);
   // On one thread the order is fixed: no block after the failing one runs.
   std::vector<std::size_t> ran;
-  EXPECT_THROW(ParallelForBlocks(5, 1, 1,
-                                 [&](std::size_t begin, std::size_t) {
-                                   ran.push_back(begin);
-                                   if (begin == 2) throw std::logic_error("serial");
-                                 }),
+  EXPECT_THROW(loop(5, 1, 1,
+                    [&](std::size_t begin, std::size_t) {
+                      ran.push_back(begin);
+                      if (begin == 2) throw std::logic_error("serial");
+                    }),
                std::logic_error);
   EXPECT_EQ(ran, (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_THROW(loop(3, 0, 1, [](std::size_t, std::size_t) {}), std::invalid_argument);
 }
 
-TEST(ParallelForBlocks, RefusesAnEmptyBlock) {
-  EXPECT_THROW(ParallelForBlocks(3, 0, 1, [](std::size_t, std::size_t) {}),
-               std::invalid_argument);
+TEST(ParallelForBlocks, RethrowsTheErrorOfABodyAndStopsHandingOutBlocks) {
+  ExpectRethrowsAndStops(&ParallelForBlocks);
 }
 
 // The blocks ParallelForTapered ran, sorted by their first index.
@@ -157,21 +163,8 @@ TEST(ParallelForTapered, FullBlocksWhileManyAreLeftThenHalfTheRemainderPerWorker
   EXPECT_EQ(TaperedBlockSize(10, 9, 64, 8), 1u);
 }
 
-TEST(ParallelForTapered, RethrowsTheErrorOfABodyAndRefusesAnEmptyBlock) {
-  EXPECT_THROW(ParallelForTapered(10000, 4, 2,
-                                  [&](std::size_t begin, std::size_t end) {
-                                    if (begin <= 10 && 10 < end) throw std::runtime_error("10");
-                                  }),
-               std::runtime_error);
-  std::vector<std::size_t> ran;
-  EXPECT_THROW(ParallelForTapered(5, 1, 1,
-                                  [&](std::size_t begin, std::size_t) {
-                                    ran.push_back(begin);
-                                    if (begin == 2) throw std::logic_error("serial");
-                                  }),
-               std::logic_error);
-  EXPECT_EQ(ran, (std::vector<std::size_t>{0, 1, 2}));
-  EXPECT_THROW(ParallelForTapered(3, 0, 1, [](std::size_t, std::size_t) {}), std::invalid_argument);
+TEST(ParallelForTapered, RethrowsTheErrorOfABodyAndStopsHandingOutBlocks) {
+  ExpectRethrowsAndStops(&ParallelForTapered);
 }
 
 TEST(ParallelFor, VisitsEachIndexOnce) {

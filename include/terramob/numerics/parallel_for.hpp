@@ -30,8 +30,9 @@ void ParallelForBlocks(std::size_t count, std::size_t block, int threads,
 /// shared among the workers (at least one), with workers =
 /// min(ResolveThreads(threads), count / block rounded up). With blocks of
 /// `block` alone, the last of a pass waits on average half a block for the
-/// slowest; a batch of 512 rows in blocks of 64 on 2 threads lost about 3 %
-/// of the wall time so (docs/PERFORMANCE.md, "Blocks that taper"). Blocks
+/// slowest; batch's waves of 512 rows in blocks of 64 on 2 threads kept
+/// 1.94 of 2 CPUs busy, and tapering gained about 1 % (docs/PERFORMANCE.md,
+/// "Blocks that taper"). Blocks
 /// are handed out in index order; the partition depends on (count, block,
 /// workers) alone, not on the threads' timing. Errors as ParallelForBlocks.
 void ParallelForTapered(std::size_t count, std::size_t block, int threads,

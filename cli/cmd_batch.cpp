@@ -12,11 +12,11 @@
 #include "model_options.hpp"
 #include "progress_bar.hpp"
 #include "study_run.hpp"
+#include "terramob/core/error.hpp"
 #include "terramob/io/batch_run.hpp"
 #include "terramob/io/batch_writer.hpp"
-#include "terramob/studies/batch.hpp"
-#include "terramob/core/error.hpp"
 #include "terramob/io/vehicle_reader.hpp"
+#include "terramob/studies/batch.hpp"
 
 namespace po = boost::program_options;
 
@@ -124,6 +124,6 @@ int RunBatchCommand(int argc, char** argv) {
 }  // namespace
 }  // namespace terramob::cli
 
-TERRAMOB_REGISTER_COMMAND("batch",
-                          "evaluate every point of a points file: DP/W, grades, Go/NoGo (FORMATS.md P4)",
-                          terramob::cli::RunBatchCommand);
+TERRAMOB_REGISTER_COMMAND(
+    "batch", "evaluate every point of a points file: DP/W, grades, Go/NoGo (FORMATS.md P4)",
+    terramob::cli::RunBatchCommand);

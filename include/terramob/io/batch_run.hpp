@@ -25,11 +25,11 @@
 #include <vector>
 
 #include "terramob/io/csv_text_source.hpp"
-#include "terramob/model/terrain_columns.hpp"
 #include "terramob/io/terrain_db_reader.hpp"
+#include "terramob/model/terrain_columns.hpp"
 #include "terramob/model/vehicle.hpp"
-#include "terramob/studies/batch.hpp"
 #include "terramob/model/vehicle_options.hpp"
+#include "terramob/studies/batch.hpp"
 
 namespace terramob {
 
@@ -37,8 +37,8 @@ namespace terramob {
 using BatchProgress = std::function<void(std::uint64_t rows_done, std::uint64_t rows_total)>;
 
 struct BatchOptions {
-  int threads = 0;              ///< worker threads; <= 0: std::thread::hardware_concurrency()
-  bool resume = false;          ///< continue OUT.partial (see the header comment)
+  int threads = 0;      ///< worker threads; <= 0: std::thread::hardware_concurrency()
+  bool resume = false;  ///< continue OUT.partial (see the header comment)
   /// Rows per chunk handed to a worker, >= 1 (at most; fewer at the end of
   /// a wave, where the chunks taper: ParallelForTapered).
   std::size_t chunk_rows = 64;

@@ -30,7 +30,7 @@ void Validate(const VehicleOptions& options);
 /// keywords multipass, bulldozing, ..., wong_reece_c2), the other options at
 /// their defaults.
 struct ModelSwitches {
-  bool multipass = true;   ///< VehicleOptions::multipass
+  bool multipass = true;    ///< VehicleOptions::multipass
   bool bulldozing = false;  ///< WheelOptions::bulldozing (MODEL.md W6)
   bool rigid_tire = false;  ///< TireModeSelection::kRigidOnly instead of kAuto
   int quadrature_points = WheelOptions{}.quadrature_points;  ///< per contour segment, 2..64

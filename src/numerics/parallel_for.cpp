@@ -47,11 +47,15 @@ void RunOnWorkers(std::size_t workers, const Take& take, const Body& body) {
   if (error) std::rethrow_exception(error);
 }
 
+// Blocks of `block` (>= 1) indices that cover `count`, the last maybe shorter.
+std::size_t BlockCount(std::size_t count, std::size_t block) {
+  return count / block + (count % block != 0);
+}
+
 // The workers for `count` indices in blocks of at most `block` (>= 1).
 std::size_t WorkersFor(std::size_t count, std::size_t block, int threads, const char* caller) {
   if (block == 0) throw std::invalid_argument(std::string(caller) + ": block must be >= 1");
-  const std::size_t blocks = count / block + (count % block != 0);
-  return std::min(ResolveThreads(threads), blocks);
+  return std::min(ResolveThreads(threads), BlockCount(count, block));
 }
 
 void RunSerially(std::size_t count, std::size_t block, const Body& body) {
@@ -65,7 +69,7 @@ void RunSerially(std::size_t count, std::size_t block, const Body& body) {
 void ParallelForBlocks(std::size_t count, std::size_t block, int threads, const Body& body) {
   const std::size_t workers = WorkersFor(count, block, threads, "ParallelForBlocks");
   if (workers <= 1) return RunSerially(count, block, body);
-  const std::size_t blocks = count / block + (count % block != 0);
+  const std::size_t blocks = BlockCount(count, block);
   std::atomic<std::size_t> next{0};
   RunOnWorkers(
       workers,
